@@ -25,12 +25,13 @@ import numpy as np
 import scipy.sparse as sp
 from threadpoolctl import threadpool_limits
 import scipy.sparse.linalg as spla
+import scipy.linalg as la
 
 from contactlcp.errors import ModelError
 from contactlcp.fem import LinearSystem, describe_motions, rigid_motions
 from contactlcp.contact.pairs import Pairs
 
-__all__ = ["BasicSystem", "link_operator", "basic_system"]
+__all__ = ["BasicSystem", "FloatingModes", "SaddleSolver", "link_operator", "basic_system"]
 
 _BLOCK = 256  # right-hand sides per solve when R is computed
 
@@ -55,6 +56,166 @@ def link_operator(pairs: Pairs, dofmap) -> sp.csr_matrix:
                          shape=(len(a), dofmap.n_dofs))
 
 
+class FloatingModes:
+    """The rigid motions that the supports leave free, as columns ``T`` over the free
+    DOFs, and a set of ``k`` pinned free DOFs that fix them.
+
+    The displacement of the free DOFs is written ``u = E u_k + T r``: a deformation
+    ``u_k`` that is zero at the pinned DOFs, plus rigid motions ``r`` (one per free
+    mode, in units of length: a rotation is scaled by its part's size). ``K T = 0``
+    exactly for the element stiffness, so ``K`` acts on ``u_k`` alone and the equations
+    of the modes, ``Tᵀ (f + contact) = 0``, are the balance of every part held only by
+    contact written without ``K``. Computed as ``K u`` they would carry the round-off
+    of a stiff body's stiffness times its rigid displacement (``eps × E_stiff/E_soft``
+    of the load): the reason a stiff block on a soft one lost equilibrium.
+    """
+
+    def __init__(self, system: LinearSystem):
+        dm = system.dofs
+        free = system.free
+        pos = np.full(dm.n_dofs, -1)
+        pos[free] = np.arange(free.size)
+        nd = dm.node_dofs
+        cols, rows, vals, pinned = [], [], [], []
+        k = 0
+        for motion in rigid_motions(system):
+            X = dm.coords[motion.nodes]
+            scale = max(float(np.ptp(X, axis=0).max()), 1e-300)
+            xs, ys = (X - motion.centre).T / scale
+            d = nd[motion.nodes]
+            has_rot = d[:, 2] >= 0
+            block_rows, block = [], []
+            for a, b, c in motion.basis:
+                parts = [(d[:, 0], a - c * ys), (d[:, 1], b + c * xs),
+                         (d[has_rot, 2], np.full(int(has_rot.sum()), c / scale))]
+                r = np.concatenate([p[0] for p in parts])
+                v = np.concatenate([p[1] for p in parts])
+                keep = pos[r] >= 0          # a free mode does not move supported DOFs
+                block_rows.append(pos[r[keep]])
+                block.append(v[keep])
+            # pinned DOFs: where the modes are best determined (pivoted QR of Tᵀ)
+            part_rows = np.unique(np.concatenate(block_rows))
+            dense = np.zeros((len(block), part_rows.size))
+            for j, (r, v) in enumerate(zip(block_rows, block)):
+                dense[j, np.searchsorted(part_rows, r)] = v
+            _, _, piv = la.qr(dense, mode="economic", pivoting=True)
+            pinned.extend(part_rows[piv[:len(block)]])
+            for r, v in zip(block_rows, block):
+                nz = v != 0.0
+                rows.append(r[nz])
+                vals.append(v[nz])
+                cols.append(np.full(int(nz.sum()), k))
+                k += 1
+        nf = free.size
+        self.k = k
+        self.T = sp.csr_matrix((np.concatenate(vals) if vals else np.zeros(0),
+                                (np.concatenate(rows) if rows else np.zeros(0, int),
+                                 np.concatenate(cols) if cols else np.zeros(0, int))),
+                               shape=(nf, k))
+        self.pinned = np.sort(np.array(pinned, dtype=int))
+        mask = np.ones(nf, bool)
+        mask[self.pinned] = False
+        #: positions (in the free DOFs) of the deformation unknowns
+        self.kept = np.flatnonzero(mask)
+
+
+class SaddleSolver:
+    """The sparse system of a structure with force links, in the floating-mode
+    coordinates of :class:`FloatingModes`::
+
+        [ K_kk   0     G_k ] [ u_k ]   [ f_k  ]
+        [ 0      0    Tᵀ G ] [  r  ] = [ Tᵀ f ]      K u = f + G x,   H u = d
+        [ H_k   H T    0   ] [ −x  ]   [  d   ]
+
+    ``G`` (free DOFs × links) maps link forces to nodal forces on the structure and
+    ``H`` (links × free DOFs) gives the links' relative displacements; in the basic
+    system both are ``B`` (``G = Bᵀ``). Rows and columns are scaled by the inverse
+    square root of the stiffness diagonal (and the links and modes to unit size), so
+    that bodies of any stiffness ratio give pivots of one size, and each solve is
+    refined iteratively against the unscaled matrix, whose mode rows hold no ``K``.
+    Raises ``RuntimeError`` when the system is singular.
+    """
+
+    def __init__(self, K_ff: sp.spmatrix, modes: FloatingModes, G: sp.spmatrix,
+                 H: sp.spmatrix):
+        kept, T = modes.kept, modes.T
+        K_kk = sp.csr_matrix(K_ff)[kept][:, kept]
+        G = sp.csr_matrix(G)
+        H = sp.csr_matrix(H)
+        GT = sp.csr_matrix(T.T @ G)
+        HT = sp.csr_matrix(H @ T)
+        self.n_u, self.n_r, self.n_x = kept.size, modes.k, H.shape[0]
+        self.modes = modes
+        A = sp.bmat([[K_kk, None, G[kept]],
+                     [None, sp.csr_matrix((modes.k, modes.k)), GT],
+                     [H[:, kept], HT, sp.csr_matrix((self.n_x, self.n_x))]], format="csc")
+        self.A = A
+        diag = np.abs(K_kk.diagonal())
+        du = 1.0 / np.sqrt(np.where(diag > 0, diag, 1.0))
+        # links and modes to unit size after the DOF scaling
+        Hs = sp.csr_matrix(H[:, kept] @ sp.diags(du))
+        Gs = sp.csc_matrix(sp.diags(du) @ G[kept])
+        # a link by its deformation entries (those of the modes are not scaled yet);
+        # by the modes only where it touches no deformation DOF
+        hs, gs = _absmax(Hs, 1), _absmax(Gs, 0)
+        dx_row = _inv_max(np.where(hs > 0, hs, _absmax(HT, 1)))
+        dx_col = _inv_max(np.where(gs > 0, gs, _absmax(GT, 0)))
+        dr_row = _inv_max(_absmax(sp.diags(dx_col) @ GT.T, 0))
+        dr_col = _inv_max(_absmax(sp.diags(dx_row) @ HT, 0))
+        self.row_scale = np.concatenate([du, dr_row, dx_row])
+        self.col_scale = np.concatenate([du, dr_col, dx_col])
+        As = sp.csc_matrix(sp.diags(self.row_scale) @ A @ sp.diags(self.col_scale))
+        with np.errstate(all="ignore"):
+            # minimum degree on A + Aᵀ (the pattern is symmetric): half the fill of
+            # COLAMD for the basic system (3.3e6 against 6.6e6 nonzeros at 1000 pairs)
+            self.lu = spla.splu(As, permc_spec="MMD_AT_PLUS_A")
+        piv = np.abs(self.lu.U.diagonal())
+        if not (np.all(np.isfinite(piv)) and piv.size and piv.min() > 1e-13 * piv.max()):
+            raise RuntimeError("singular")
+
+    def solve(self, rhs: np.ndarray, refine: int = 2) -> np.ndarray:
+        """``A⁻¹ rhs`` (one or several right-hand sides as columns), refined."""
+        rs = self.row_scale if rhs.ndim == 1 else self.row_scale[:, None]
+        cs = self.col_scale if rhs.ndim == 1 else self.col_scale[:, None]
+        sol = cs * self.lu.solve(rs * rhs)
+        for _ in range(refine):
+            res = rhs - self.A @ sol
+            sol = sol + cs * self.lu.solve(rs * res)
+        return sol
+
+    def rhs(self, f_free: np.ndarray | None, d: np.ndarray,
+            f_modes: np.ndarray | None = None) -> np.ndarray:
+        """Right-hand side for nodal forces ``f_free`` (free DOFs) and dislocations
+        ``d``; ``f_modes`` replaces ``Tᵀ f_free`` (the load on the modes)."""
+        if f_free is None:
+            top = np.zeros(self.n_u + self.n_r)
+        else:
+            fm = self.modes.T.T @ f_free if f_modes is None else f_modes
+            top = np.concatenate([f_free[self.modes.kept], fm])
+        return np.concatenate([top, d])
+
+    def split(self, sol: np.ndarray, nf: int):
+        """``(u_free, u_rigid_free, x)`` from a solution vector."""
+        u = np.zeros(nf)
+        u[self.modes.kept] = sol[:self.n_u]
+        rigid = self.modes.T @ sol[self.n_u:self.n_u + self.n_r]
+        return u + rigid, rigid, -sol[self.n_u + self.n_r:]
+
+
+def _absmax(M: sp.spmatrix, axis: int) -> np.ndarray:
+    """Largest absolute entry of each column (``axis=0``) or row (``axis=1``)."""
+    n = M.shape[1 - axis]
+    if M.shape[axis] == 0 or n == 0:
+        return np.zeros(n)
+    return abs(sp.csr_matrix(M)).max(axis=axis).toarray().ravel()
+
+
+def _inv_max(*parts: np.ndarray) -> np.ndarray:
+    """``1 / max`` of the arrays, element by element (1 where the maximum is zero)."""
+    m = np.max(np.vstack(parts), axis=0) if len(parts) > 1 else parts[0]
+    return 1.0 / np.where(m > 0, m, 1.0)
+
+
 @dataclass
 class BasicSystem:
     """The factorized basic system of a contact model.
@@ -69,10 +230,10 @@ class BasicSystem:
     B: sp.csr_matrix
     R: np.ndarray
     R_F: np.ndarray
-    _lu: object = field(repr=False)
+    modes: FloatingModes = field(repr=False)
+    _solver: SaddleSolver = field(repr=False)
     _rhs_u: np.ndarray = field(repr=False)
     _d_fixed: np.ndarray = field(repr=False)
-    _beta: float = field(repr=False, default=1.0)
 
     @property
     def n_links(self) -> int:
@@ -81,17 +242,24 @@ class BasicSystem:
     def response(self, d: np.ndarray, load: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Nodal displacements ``u`` (all DOFs) and link forces ``x`` of the basic system
         with dislocations ``d`` imposed (with the external loads when ``load``)."""
+        u, _, x = self.response_parts(d, load)
+        return u, x
+
+    def response_parts(self, d: np.ndarray, load: bool = True):
+        """``(u, u_rigid, x)``: as :meth:`response`, with the rigid-motion part of ``u``
+        (zero outside the parts held only by contact) apart, for ``K u`` without it."""
         s = self.system
-        free = s.free
-        nf = free.size
-        rhs = np.concatenate([self._rhs_u if load else np.zeros(nf),
-                              self._beta * (d - (self._d_fixed if load else 0.0))])
-        sol = self._lu.solve(rhs)
+        rhs = self._solver.rhs(self._rhs_u if load else None,
+                               d - (self._d_fixed if load else 0.0),
+                               self.modes.T.T @ s.f[s.free] if load else None)
+        uf, rigid_f, x = self._solver.split(self._solver.solve(rhs), s.free.size)
         u = np.zeros(s.dofs.n_dofs)
         if load:
             u[s.fixed] = s.values
-        u[free] = sol[:nf]
-        return u, -self._beta * sol[nf:]
+        u[s.free] = uf
+        rigid = np.zeros(s.dofs.n_dofs)
+        rigid[s.free] = rigid_f
+        return u, rigid, x
 
 
 def _free_with_links(system: LinearSystem, B: sp.csr_matrix, motion) -> np.ndarray:
@@ -150,36 +318,29 @@ def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
     K = system.K
     Kff = K[free][:, free]
     Bf = B[:, free]
+    # the load on the free DOFs; for the modes only f itself counts, since
+    # Tᵀ K_free,fixed = 0 (a free mode does not strain the supported DOFs)
     rhs_u = system.f[free] - K[free][:, fixed] @ system.values
     d_fixed = B[:, fixed] @ system.values  # dislocation caused by prescribed displacements
     nl = B.shape[0]
-    # the link rows are scaled by beta (a stiffness) so that every pivot has the size of
-    # a stiffness: [K, βBᵀ; βB, 0][u; y] = [f; βd] gives x = -β y
-    beta = float(abs(Kff.diagonal()).max()) if Kff.shape[0] else 1.0
-    A = sp.bmat([[Kff, beta * Bf.T], [beta * Bf, None]], format="csc")
+    modes = FloatingModes(system)
     try:
-        with np.errstate(all="ignore"):
-            # minimum degree on A + Aᵀ: the saddle matrix is symmetric; half the fill of
-            # COLAMD here (3.3e6 against 6.6e6 nonzeros at 1000 pairs)
-            lu = spla.splu(A, permc_spec="MMD_AT_PLUS_A")
-        piv = np.abs(lu.U.diagonal())
-        ok = bool(np.all(np.isfinite(piv)) and piv.min() > 1e-14 * piv.max())
+        solver = SaddleSolver(Kff, modes, Bf.T, Bf)
     except RuntimeError:
-        ok = False
-    if not ok:
-        raise ModelError(_saddle_failure(system, pairs, B))
+        raise ModelError(_saddle_failure(system, pairs, B)) from None
     nf = free.size
-    # R = -β² S'₂₂: link forces of unit dislocations, in blocks of right-hand sides.
-    # The blocks are independent and SuperLU's solve releases the GIL, so they run on
-    # all cores, each with one BLAS thread (measured at 1001 pairs on two cores: 9.0 s
-    # serial, 4.7 s so; this is the dominant cost for large interfaces)
+    nu_r = solver.n_u + solver.n_r
+    # R: link forces of unit dislocations, in blocks of right-hand sides. The blocks
+    # are independent and SuperLU's solve releases the GIL, so they run on all cores,
+    # each with one BLAS thread (measured at 1001 pairs on two cores: 9.0 s serial,
+    # 4.7 s so; this is the dominant cost for large interfaces)
     R = np.empty((nl, nl))
 
     def column_block(j0: int) -> None:
         j1 = min(j0 + _BLOCK, nl)
-        E = np.zeros((nf + nl, j1 - j0))
-        E[nf + np.arange(j0, j1), np.arange(j1 - j0)] = beta
-        R[:, j0:j1] = -beta * lu.solve(E)[nf:]
+        E = np.zeros((nu_r + nl, j1 - j0))
+        E[nu_r + np.arange(j0, j1), np.arange(j1 - j0)] = 1.0
+        R[:, j0:j1] = -solver.solve(E, refine=0)[nu_r:]
 
     starts = range(0, nl, _BLOCK)
     workers = min(len(starts), os.cpu_count() or 1, 8)
@@ -190,7 +351,8 @@ def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
         for j0 in starts:
             column_block(j0)
     R = 0.5 * (R + R.T)  # symmetric in exact arithmetic
-    R_F = -beta * lu.solve(np.concatenate([rhs_u, -beta * d_fixed]))[nf:]
+    rhs_f = solver.rhs(rhs_u, -d_fixed, modes.T.T @ system.f[free])
+    R_F = solver.split(solver.solve(rhs_f), nf)[2]
     if not (np.all(np.isfinite(R)) and np.all(np.isfinite(R_F))):
         raise ModelError(_saddle_failure(system, pairs, B))
-    return BasicSystem(system, pairs, B, R, R_F, lu, rhs_u, d_fixed, beta)
+    return BasicSystem(system, pairs, B, R, R_F, modes, solver, rhs_u, d_fixed)
