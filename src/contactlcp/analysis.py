@@ -96,7 +96,11 @@ class ContactResult:
 
     @property
     def checks_pass(self) -> bool:
-        return all(self.checks.get(k, 0.0) <= v for k, v in CHECK_LIMITS.items())
+        """Every check was computed and is within its limit (False without a solution:
+        a check that was never made has not passed)."""
+        return (self.table is not None
+                and all(k in self.checks and self.checks[k] <= v
+                        for k, v in CHECK_LIMITS.items()))
 
     def stresses(self, body: str) -> fem.StressField:
         if self.solution is None:

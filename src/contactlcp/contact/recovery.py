@@ -16,7 +16,6 @@ import numpy as np
 from contactlcp.contact.formulation import ContactLCP
 from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, Pairs
 from contactlcp.contact.stiffness import BasicSystem
-from contactlcp.fem import resultant
 
 __all__ = ["PairTable", "recover", "Event", "events", "Mechanism", "mechanism"]
 
@@ -89,7 +88,7 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     m, tan = pairs.m, pairs.tangential
     d = lcp.dislocations(z)
     x = basic.R @ d + basic.R_F
-    u, x_field = basic.response(d)
+    u, u_rigid, x_field = basic.response_parts(d)
     delta = _relative_motion(pairs, dofmap, u)
     gap = pairs.g0 + np.einsum("ij,ij->i", delta, pairs.normal)
     slip = np.einsum("ij,ij->i", delta, pairs.tangent)
@@ -99,25 +98,15 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     limit = np.where(pairs.kind == COULOMB, pairs.friction * np.maximum(x_n, 0.0), pairs.limit)
     limit[pairs.kind == FRICTIONLESS] = 0.0
 
-    # reactions at supports: K u − f − (contact forces on the structure)
+    # reactions at supports: K u − f − (contact forces on the structure), with K acting
+    # on the deformation only (K times a rigid motion is zero; in floating point it is
+    # round-off of the size of a stiff body's stiffness times its displacement)
     contact = _pair_force_vector(pairs, dofmap, x_n, x_t, np.ones(m, bool))
-    r_all = system.K @ u - system.f - contact
+    r_all = system.K @ (u - u_rigid) - system.f - contact
     reactions = np.zeros(dofmap.n_dofs)
     reactions[system.fixed] = r_all[system.fixed]
-    # one reference force for states and checks: the loads, the reactions and the link
-    # forces. When nothing is loaded (a prescribed displacement that does not reach the
-    # contact) those are round-off, so a floor: 1e-6 of stiffness × displacement, far
-    # above force round-off (~1e-16 of it) and, unlike the full product, not inflated by
-    # the stiffness ratio when a stiff body rests on a soft one
-    fscale = max(float(np.abs(system.f).sum()) + float(np.abs(reactions).sum())
-                 + float(np.abs(x).sum()),
-                 1e-6 * float(np.abs(system.K.diagonal()).max() * np.abs(u).max()), 1e-300)
-    coords = dofmap.coords
-    size = float(np.ptp(coords, axis=0).max()) if len(coords) else 1.0
-    # displacement scale: dislocations, or the field itself (a frictionless pair's slip
-    # is not a dislocation, and all of them may be zero)
-    dscale = max(float(np.abs(d).max(initial=0.0)), float(np.abs(u).max(initial=0.0)),
-                 1e-12 * size)
+    scales = Scales.of(system, reactions, u, u_rigid, pairs)
+    fscale, dscale = scales.force, scales.displacement
     # open: separated, or touching without any normal force (the pair carries nothing)
     is_open = (gap / dscale > x_n / fscale) | (x_n <= 1e-12 * fscale)
     reserve = np.full(m, np.inf)
@@ -133,13 +122,51 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     table = PairTable(x_n=x_n, x_t=x_t, gap=gap, slip=slip, state=state, direction=direction,
                       sigma_n=sigma_n, tau=tau, limit=limit)
 
-    checks = _checks(basic, pairs, table, u, reactions, contact, x, x_field, z, lcp, residual,
-                     size, fscale)
+    checks = _checks(basic, pairs, table, u, reactions, contact, x, x_field, z, scales)
     # complementarity of the LCP itself, each row in its own scale (gaps and slips in
-    # metres, forces and reserves in newtons)
+    # the model's displacement scale, forces and reserves in its force scale)
     w = lcp.M @ z + lcp.q_load + lcp.q_fixed
-    checks["complementarity"] = float(np.abs(np.minimum(z / dscale, w / fscale)).max())
+    checks["complementarity"] = float(np.abs(np.minimum(z / dscale, w / fscale)).max(initial=0.0))
     return table, u, reactions, checks
+
+
+@dataclass(frozen=True)
+class Scales:
+    """The scales the checks are measured against, taken from what the data cannot
+    inflate: ``force`` the applied loads and the support reactions (Σ|f| + Σ|r|), and
+    ``displacement`` the largest displacement of the model (or initial gap). Neither
+    involves the stiffness: a product such as max K × max u is 1e8 times the load for
+    a stiff block on a soft one, and a check against it would pass any error."""
+
+    force: float
+    displacement: float
+    size: float
+    #: forces below this are round-off: 1e-6 of stiffness × deformation, body by body
+    round_off: float = 0.0
+
+    @staticmethod
+    def of(system, reactions: np.ndarray, u: np.ndarray, u_rigid: np.ndarray,
+           pairs: Pairs) -> "Scales":
+        dm = system.dofs
+        coords = dm.coords
+        size = float(np.ptp(coords, axis=0).max()) if len(coords) > 1 else 1.0
+        force = float(np.abs(system.f).sum()) + float(np.abs(reactions).sum())
+        # with nothing loaded and nothing held (a prescribed motion that strains nothing)
+        # forces are round-off of K u; a floor of 1e-6 of it, body by body, so that the
+        # stiffness of one body never meets the displacement of another
+        diag = np.abs(system.K.diagonal())
+        u_def = np.abs(u - u_rigid)
+        floor = 0.0
+        for b in system.model.bodies:
+            dofs = dm.node_dofs[dm.nodes(b.name)]
+            dofs = dofs[dofs >= 0]
+            if dofs.size:
+                floor = max(floor, float(diag[dofs].max()) * float(u_def[dofs].max()))
+        nd = dm.node_dofs
+        disp = max(float(np.abs(u[nd[:, :2]]).max(initial=0.0)),
+                   float(pairs.g0.max(initial=0.0)) if pairs.m else 0.0)
+        return Scales(max(force, 1e-6 * floor, 1e-300), max(disp, 1e-300), max(size, 1e-300),
+                      1e-6 * floor)
 
 
 def _joined_groups(model) -> list[list[str]]:
@@ -159,23 +186,57 @@ def _joined_groups(model) -> list[list[str]]:
     return list(groups.values())
 
 
-def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z, lcp, residual, size,
-            fscale) -> dict[str, float]:
+def _balance(dofmap, mask: np.ndarray, total: np.ndarray, known: np.ndarray,
+             floor: float) -> float:
+    """Largest relative imbalance of the nodes ``mask``: force in x, in y and moment
+    about their centre, each against the loads and reactions on them in that direction
+    (``known``: what the data give, not what the solution computed), at least
+    ``floor``; the moment against those forces times the part's size."""
+    nd = dofmap.node_dofs
+    nodes = np.flatnonzero(mask[nd[:, 0]])
+    if not nodes.size:
+        return 0.0
+    X = dofmap.coords[nodes]
+    c = X.mean(axis=0)
+    size = float(np.ptp(X, axis=0).max()) if nodes.size > 1 else 1.0
+    x, y = (X - c).T
+    d = nd[nodes]
+    rot = d[:, 2] >= 0
+
+    def parts(v):
+        fx, fy = v[d[:, 0]], v[d[:, 1]]
+        mz = np.where(rot, v[np.maximum(d[:, 2], 0)], 0.0)
+        return fx, fy, x * fy - y * fx + mz, mz
+
+    fx, fy, mz, _ = parts(total)
+    kx, ky, _, km = parts(known)
+    sx = max(float(np.abs(kx).sum()), floor)
+    sy = max(float(np.abs(ky).sum()), floor)
+    sm = max((float(np.abs(kx).sum()) + float(np.abs(ky).sum())) * max(size, 1e-300)
+             + float(np.abs(km).sum()), floor * max(size, 1e-300))
+    return max(abs(fx.sum()) / sx, abs(fy.sum()) / sy, abs(mz.sum()) / sm)
+
+
+def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z,
+            scales: Scales) -> dict[str, float]:
     system = basic.system
     dofmap = system.dofs
     f = system.f
+    fscale, dscale, size = scales.force, scales.displacement, scales.size
+    known = f + reactions
+    # a part that carries a millionth of the model's load is measured against that
+    # millionth: its forces' round-off comes from the whole model's
+    floor = max(1e-6 * fscale, scales.round_off)
     # the whole model: loads + support reactions + forces from rigid bases, plus the pair
     # forces between bodies. Those cancel in force, but across an initial gap g0 the two
     # halves of a pair act g0 apart: a couple g0 x_t that small-displacement node-to-node
     # contact leaves in the balance; it is reported on its own ("gap couple").
-    external = resultant(dofmap, f + reactions + contact)
-    scale = fscale
-    moment_arm = max(size, 1e-300)
-    eq = max(abs(external[0]), abs(external[1]), abs(external[2]) / moment_arm) / scale
+    everything = np.ones(dofmap.n_dofs, bool)
+    eq = _balance(dofmap, everything, f + reactions + contact, known, floor)
     between = pairs.node_b >= 0
-    couple = abs(np.sum(pairs.g0[between] * table.x_t[between])) / (scale * moment_arm)
+    couple = abs(np.sum(pairs.g0[between] * table.x_t[between])) / (fscale * size)
     # every body on its own (bodies merged by joints as one): applied load + support
-    # reactions + contact forces on it
+    # reactions + contact forces on it, against its own loads and reactions
     total = f + reactions + contact
     worst_body = 0.0
     for group in _joined_groups(system.model):
@@ -183,9 +244,7 @@ def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z, lcp, resi
         for name in group:
             dofs = dofmap.node_dofs[dofmap.nodes(name)]
             mask[dofs[dofs >= 0]] = True
-        res = resultant(dofmap, np.where(mask, total, 0.0))
-        worst_body = max(worst_body, max(abs(res[0]), abs(res[1]), abs(res[2]) / moment_arm)
-                         / scale)
+        worst_body = max(worst_body, _balance(dofmap, mask, total, known, floor))
     coulomb = pairs.kind == COULOMB
     cone = np.zeros(pairs.m)
     cone[coulomb] = np.abs(table.x_t[coulomb]) - pairs.friction[coulomb] * table.x_n[coulomb]
@@ -194,11 +253,11 @@ def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z, lcp, resi
     return {
         "equilibrium": float(eq),
         "body equilibrium": float(worst_body),
-        "penetration": float(max(0.0, -table.gap.min()) / size) if pairs.m else 0.0,
+        "penetration": float(max(0.0, -table.gap.min()) / dscale) if pairs.m else 0.0,
         "tension": float(max(0.0, -table.x_n.min()) / fscale) if pairs.m else 0.0,
         "cone violation": float(max(0.0, cone.max()) / fscale) if pairs.m else 0.0,
-        "gap consistency": float(np.abs(table.gap - z[:pairs.m]).max() / size),
-        "force consistency": float(np.abs(x - x_field).max() / fscale),
+        "gap consistency": float(np.abs(table.gap - z[:pairs.m]).max(initial=0.0) / dscale),
+        "force consistency": float(np.abs(x - x_field).max(initial=0.0) / fscale),
         "gap couple": float(couple),
     }
 
