@@ -50,6 +50,8 @@ from __future__ import annotations
 import contextlib
 import functools
 
+import warnings
+
 import numpy as np
 import scipy.linalg
 from scipy.linalg.blas import dger
@@ -67,7 +69,7 @@ from contactlcp.lcp.result import (
     Tolerances,
 )
 
-__all__ = ["lemke", "load_path"]
+__all__ = ["lemke", "load_path", "lcp_error"]
 
 
 # --------------------------------------------------------------------------- inputs
@@ -259,7 +261,8 @@ class _Path:
     def _factor(self, basis):
         """LU factors of the basis matrix, or None when it is singular."""
         B = self.basis_matrix(basis)
-        with np.errstate(all="ignore"):
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)  # judged below
             try:
                 lu = scipy.linalg.lu_factor(B, check_finite=False)
             except (ValueError, np.linalg.LinAlgError):
@@ -563,7 +566,10 @@ def _finish(M, q_total, path: _Path, basis, algorithm, status, message, paramete
     x = _solve_basis(path, np.asarray(basis), q_total)
     if x is None:
         try:
-            x = scipy.linalg.solve(path.basis_matrix(basis), q_total, check_finite=False)
+            with warnings.catch_warnings():
+                # an ill-conditioned basis is judged below, by the solution's own error
+                warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
+                x = scipy.linalg.solve(path.basis_matrix(basis), q_total, check_finite=False)
         except (ValueError, np.linalg.LinAlgError):
             x = None
     if x is None:
@@ -590,6 +596,80 @@ def _ray_of(path: _Path, entering: int, d: np.ndarray) -> Ray:
     dx[entering] = 1.0
     return Ray(entering=path.name(entering), z=dx[n:2 * n].copy(), w=dx[:n].copy(),
                parameter=float(dx[2 * n]))
+
+
+# ---------------------------------------------------------------- verdicts confirmed
+#: a "solved" result must satisfy the LCP on the caller's own ``M`` and ``q`` to this,
+#: relative (see :func:`lcp_error`); a ray's direction likewise
+VERIFY = 1e-8
+#: the tolerances of the confirming second run after a ray
+TIGHT = Tolerances(zero=1e-14, pivot=1e-14, lex=1e-14)
+
+
+def lcp_error(M: np.ndarray, q: np.ndarray, z: np.ndarray) -> float:
+    """Relative error of ``z`` as a solution of ``w = M z + q ≥ 0, z ≥ 0, wᵀz = 0`` on
+    the given data: the largest of the negative parts of ``z`` and ``w`` and of
+    ``min(z, w)``, each against its scale (``w``: ``max(max|q|, max |M||z|)``, the size
+    of the terms whose round-off it carries; ``z``: ``max(max|z|, max|q| / max|M|)``)."""
+    w = M @ z + q
+    sM = float(np.abs(M).max(initial=0.0))
+    ws = max(float(np.abs(q).max(initial=0.0)), float((np.abs(M) @ np.abs(z)).max(initial=0.0)),
+             1e-300)
+    zs = max(float(np.abs(z).max(initial=0.0)), ws / sM if sM > 0 else 0.0, 1e-300)
+    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(w))):
+        return np.inf
+    return float(max(max(0.0, -z.min(initial=0.0)) / zs, max(0.0, -w.min(initial=0.0)) / ws,
+                     np.abs(np.minimum(z / zs, w / ws)).max(initial=0.0)))
+
+
+def _ray_error(M: np.ndarray, c: np.ndarray, ray: Ray) -> float:
+    """Relative error of a ray's direction on the given data: ``dz ≥ 0``, the basic
+    ``w`` along it ``≥ 0``, and ``dw = M dz + c dp``."""
+    dz, dw, dp = ray.z, ray.w, ray.parameter
+    scale = max(float((np.abs(M) @ np.abs(dz)).max(initial=0.0))
+                + float(np.abs(c).max(initial=0.0)) * abs(dp), 1e-300)
+    zs = max(float(np.abs(dz).max(initial=0.0)), 1e-300)
+    recomputed = M @ dz + c * dp
+    return float(max(max(0.0, -dz.min(initial=0.0)) / zs,
+                     max(0.0, -dw.min(initial=0.0)) / scale,
+                     np.abs(recomputed - dw).max(initial=0.0) / scale))
+
+
+def _verified(res: LCPResult, M, q, c) -> LCPResult:
+    """A "solved" that does not solve the caller's problem, or a ray whose direction
+    does not hold on it, is a numerical failure: the data are numerically singular."""
+    if res.status == SOLVED:
+        err = lcp_error(M, q, res.z)
+        if not err <= VERIFY:
+            res.status = NUMERICAL
+            res.message = (f"The path ended, but its z does not solve the LCP on the given "
+                           f"data (relative error {err:.2e} > {VERIFY:.0e}): the problem is "
+                           "numerically singular or too ill-conditioned for its tolerances.")
+    elif res.status == RAY and res.ray is not None:
+        err = _ray_error(M, c, res.ray)
+        if not err <= VERIFY:
+            res.status = NUMERICAL
+            res.message = (f"The path ended on a ray whose direction does not hold on the "
+                           f"given data (relative error {err:.2e}): a numerical failure, "
+                           "not a proof that no solution exists.")
+    return res
+
+
+def _confirmed(attempt, tol: Tolerances) -> LCPResult:
+    """Run ``attempt(tol)``; a ray or a numerical failure is run once more with tight
+    tolerances, and a solution found then (verified on the data) is taken: a pivot
+    below the default tolerance can be real in an ill-conditioned problem (an SPD
+    problem of condition 5e11 ended on a "ray" although it always has a solution)."""
+    res = attempt(tol)
+    if res.status in (RAY, NUMERICAL) and tol != TIGHT:
+        again = attempt(TIGHT)
+        if again.status == SOLVED:
+            again.message += (f" (A first run with the default tolerances ended with status "
+                              f"{res.status!r}; this one used tolerances of 1e-14.)")
+            return again
+        if res.status == NUMERICAL and again.status == RAY:
+            return again
+    return res
 
 
 # --------------------------------------------------------------------------- public
@@ -643,11 +723,15 @@ def lemke(M, q, covering="ones", *, max_steps: int | None = None,
     sM, sq = _pow2(np.abs(M).max()), _pow2(np.abs(q).max())
     Ms, qs = M / sM, q / sq
     scale_c = np.abs(c).max() or 1.0
-    path = _Path(Ms, qs, -c, "p", tol, 1.0, 1.0 / scale_c, refactor_every)
-    path.p_unit = sq
-    path.progress = progress
-    res = _lemke_on(path, Ms, qs, c, max_steps, keep_states)
-    return _unscale(res, sq / sM, sq, sq)
+
+    def attempt(t: Tolerances) -> LCPResult:
+        path = _Path(Ms, qs, -c, "p", t, 1.0, 1.0 / scale_c, refactor_every)
+        path.p_unit = sq
+        path.progress = progress
+        return _verified(_unscale(_lemke_on(path, Ms, qs, c, max_steps, keep_states),
+                                  sq / sM, sq, sq), M, q, c)
+
+    return _confirmed(attempt, tol)
 
 
 def _lemke_on(path: _Path, M, q, c, max_steps, keep_states) -> LCPResult:
@@ -769,9 +853,15 @@ def load_path(M, q_load, q_fixed=None, *, z_start=None, max_steps: int | None = 
     sq = _pow2(max(np.abs(q_load).max(), np.abs(q_fixed).max()))
     if z_start is not None:
         z_start = _as_vector(z_start, n, "z_start") * (sM / sq)
-    res = _load_path_scaled(M / sM, q_load / sq, q_fixed / sq, z_start, tol, max_steps,
-                            keep_states, refactor_every, progress)
-    return _unscale(res, sq / sM, sq, 1.0)
+
+    def attempt(t: Tolerances) -> LCPResult:
+        res = _load_path_scaled(M / sM, q_load / sq, q_fixed / sq, z_start, t, max_steps,
+                                keep_states, refactor_every, progress)
+        res = _unscale(res, sq / sM, sq, 1.0)
+        lam = 1.0 if res.load_factor is None else res.load_factor
+        return _verified(res, M, q_fixed + lam * q_load, -q_load)
+
+    return _confirmed(attempt, tol)
 
 
 def _load_path_scaled(M, q_load, q_fixed, z_start, tol, max_steps, keep_states,
