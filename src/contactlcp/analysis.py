@@ -13,16 +13,20 @@ import time
 from dataclasses import dataclass, field
 from typing import Sequence
 
+import numpy as np
+
 from contactlcp import fem
 from contactlcp.contact.formulation import ContactLCP, contact_lcp
 from contactlcp.contact.pairs import Interface, Pairs, build_pairs, without_fixed_pairs
 from contactlcp.contact.recovery import (Event, Mechanism, PairTable, events, mechanism,
                                          recover)
+from contactlcp.contact.sanity import model_warnings, result_warnings
 from contactlcp.contact.stiffness import BasicSystem, basic_system
 from contactlcp.errors import ModelError
 from contactlcp.lcp import LCPResult, lemke, load_path
 
-__all__ = ["ContactModel", "ContactResult", "solve", "ALGORITHMS", "CHECK_LIMITS"]
+__all__ = ["ContactModel", "ContactResult", "PreparedModel", "prepare", "solve", "ALGORITHMS",
+           "CHECK_LIMITS"]
 
 #: algorithm name -> what it is
 ALGORITHMS = {
@@ -89,6 +93,11 @@ class ContactResult:
     timings: dict[str, float] = field(default_factory=dict)
     #: remarks on the model made while solving (e.g. pairs left out)
     notes: list[str] = field(default_factory=list)
+    #: likely mistakes in the data (valid, but probably not what was meant), with what
+    #: to do; printed with the result and written to summary.json
+    warnings: list[str] = field(default_factory=list)
+    #: the algorithm whose run confirmed this verdict, when another one was run
+    confirmed_by: str | None = None
 
     @property
     def success(self) -> bool:
@@ -123,23 +132,53 @@ class ContactResult:
         ]
 
 
-def solve(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | None = None,
-          algorithm: str = "compression", *, case=None, max_steps: int | None = None,
-          progress=None) -> ContactResult:
-    """Contact analysis of ``model`` (a :class:`ContactModel`, or a ``fem.Model`` with
-    ``interfaces``), by ``algorithm="compression"`` (artificial pre-compression) or
-    ``"load"`` (increasing load; the gaps stay fixed, the loads grow). Bad input raises
-    :class:`~contactlcp.errors.ModelError`; numerical outcomes are statuses.
-    ``progress(steps, parameter)`` is called after every LCP step (see
-    :func:`contactlcp.lcp.lemke`), e.g. for a progress display."""
-    if algorithm not in ALGORITHMS:
-        raise ModelError(f"algorithm = {algorithm!r}: expected one of {sorted(ALGORITHMS)}")
+@dataclass
+class PreparedModel:
+    """A contact model assembled up to the LCP: everything :func:`solve` does before it
+    pivots, done once (:func:`prepare`). ``system`` the assembled finite-element
+    problem, ``pairs`` the contact pairs (supported pairs left out, see ``notes``),
+    ``basic`` the factorized basic system with ``R`` and ``R_F``, ``lcp`` the friction
+    LCP; ``warnings`` likely mistakes in the data (the model is valid, but probably not
+    what was meant); ``timings`` seconds per phase."""
+
+    model: fem.Model
+    interfaces: list[Interface]
+    system: fem.LinearSystem
+    pairs: Pairs
+    basic: BasicSystem
+    lcp: ContactLCP
+    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+
+    def load_resultants(self) -> dict[str, np.ndarray]:
+        """Resultant ``(Fx, Fy, M about the origin)`` of each load case of the model
+        (factor 1) and of the combination solved (key ``"combination"``)."""
+        out = {}
+        for name in self.model.load_cases:
+            f = fem.load_vector(self.model, self.system.dofs, {name: 1.0})
+            out[name] = fem.resultant(self.system.dofs, f)
+        out["combination"] = fem.resultant(self.system.dofs, self.system.f)
+        return out
+
+
+def _split(model, interfaces, case):
     if isinstance(model, ContactModel):
         fem_model = model.model
         interfaces = list(model.interfaces) if interfaces is None else list(interfaces)
         case = model.case if case is None else case
     else:
         fem_model, interfaces = model, list(interfaces or [])
+    return fem_model, interfaces, case
+
+
+def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | None = None,
+            *, case=None) -> PreparedModel:
+    """Assemble a contact model up to the LCP: the finite-element system, the pairs,
+    the factorized basic system (``R``, ``R_F``) and the LCP. Everything that can be
+    wrong with the input is found here (:class:`~contactlcp.errors.ModelError`), so a
+    prepared model can be solved; ``contactlcp check`` runs exactly this."""
+    fem_model, interfaces, case = _split(model, interfaces, case)
     timings = {}
     t0 = time.perf_counter()
     system = fem.assemble(fem_model, case)
@@ -148,8 +187,17 @@ def solve(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | Non
     timings["assembly"] = t1 - t0
     basic = basic_system(system, pairs)
     lcp = contact_lcp(basic.R, basic.R_F, pairs)
+    timings["contact stiffness"] = time.perf_counter() - t1
+    warnings = list(pairs.warnings) + model_warnings(system, pairs)
+    return PreparedModel(fem_model, interfaces, system, pairs, basic, lcp, notes, warnings,
+                         timings)
+
+
+def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactResult:
+    """One algorithm on a prepared model, its verdict as it stands."""
+    timings = dict(prep.timings)
+    lcp, basic, pairs = prep.lcp, prep.basic, prep.pairs
     t2 = time.perf_counter()
-    timings["contact stiffness"] = t2 - t1
     if algorithm == "compression":
         res = lemke(lcp.M, lcp.q, covering=lcp.covering,
                     max_steps=max_steps, progress=progress)
@@ -161,11 +209,12 @@ def solve(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | Non
     out = ContactResult(status="solved", message="", algorithm=algorithm, steps=res.steps,
                         pairs=pairs, lcp=lcp, lcp_result=res, basic=basic,
                         events=events(res.history, lcp, algorithm),
-                        load_factor=res.load_factor, timings=timings, notes=notes)
+                        load_factor=res.load_factor, timings=timings,
+                        notes=list(prep.notes), warnings=list(prep.warnings))
     if res.success:
         table, u, reactions, checks = recover(basic, lcp, res.z, res.residual)
         out.table, out.checks = table, checks
-        out.solution = fem.Solution(u, reactions, system)
+        out.solution = fem.Solution(u, reactions, basic.system)
         counts = table.counts()
         out.message = (f"Solved in {res.steps} steps ({ALGORITHMS[algorithm]}): "
                        f"{counts['stick']} pairs stick, {counts['slip']} slip, "
@@ -175,10 +224,9 @@ def solve(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | Non
             bad = [f"{k} = {checks[k]:.2e} > {v:.0e}" for k, v in CHECK_LIMITS.items()
                    if checks.get(k, 0.0) > v]
             out.status = "failed"
-            alt = "load" if algorithm == "compression" else "compression"
             out.message = (f"The LCP path ended after {res.steps} steps, but the result fails "
                            f"its checks ({', '.join(bad)}): numerical trouble, not a "
-                           f"solution. Try algorithm={alt!r}.")
+                           "solution.")
     elif res.status == "ray":
         mech = mechanism(basic, lcp, res.ray.z)
         out.status, out.mechanism = "mechanism", mech
@@ -196,11 +244,79 @@ def solve(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | Non
                        f"{mech.description}; pairs involved: {names or 'none'}.")
     elif res.status == "returned":
         out.status = "failed"
-        out.message = ("The increasing-load path turned back to zero load: " + res.message
-                       + " Try algorithm='compression'.")
+        out.message = "The increasing-load path turned back to zero load: " + res.message
+    elif res.status == "max_steps":
+        out.status = "max_steps"
+        out.message = res.message
     else:
-        out.status = "max_steps" if res.status == "max_steps" else "failed"
-        out.message = res.message.replace("Use the pre-compression algorithm (lemke) instead.",
-                                          "Use algorithm='compression' instead.")
+        out.status = "failed"
+        out.message = ("A numerical problem, not a property of the structure: "
+                       + res.message)
     timings["recovery"] = time.perf_counter() - t3
     return out
+
+
+def _other(algorithm: str) -> str:
+    return "load" if algorithm == "compression" else "compression"
+
+
+def _confirmed(prep: PreparedModel, first: ContactResult, max_steps, progress) -> ContactResult:
+    """A verdict other than "solved" is checked by the other algorithm before it is
+    given. A solution that passes its checks is a solution of the discrete problem,
+    whichever path found it, so it is taken (with a note). A mechanism stands when the
+    other algorithm also ends on one; when it ends otherwise, the mechanism stands only
+    if its ray moves a body (a real free motion), else the verdict is "failed"."""
+    if first.status == "solved" or first.status == "max_steps":
+        return first
+    other = _run(prep, _other(first.algorithm), max_steps, progress)
+    t = {k: first.timings.get(k, 0.0) + other.timings.get(k, 0.0) for k in ("lcp", "recovery")}
+    if other.status == "solved":
+        other.notes.append(
+            f"the {first.algorithm!r} algorithm ended with status {first.status!r} "
+            f"({first.message}); the {other.algorithm!r} algorithm solved the model and its "
+            "result passes every check, so that is the result given")
+        other.timings.update(t)
+        other.confirmed_by = other.algorithm
+        return other
+    first.timings.update(t)
+    if first.status == "mechanism":
+        if other.status == "mechanism":
+            first.confirmed_by = other.algorithm
+            first.message += f" (Confirmed by the {other.algorithm!r} algorithm.)"
+            return first
+        if first.mechanism is not None and first.mechanism.moving:
+            first.message += (f" (The {other.algorithm!r} algorithm ended with status "
+                              f"{other.status!r}; the ray itself moves a body freely.)")
+            return first
+        first.status = "failed"
+        first.message = (f"The {first.algorithm!r} algorithm ended on a ray that moves no "
+                         f"body, and the {other.algorithm!r} algorithm did not confirm a "
+                         f"mechanism (status {other.status!r}: {other.message}): a numerical "
+                         "problem, not a mechanism.")
+        return first
+    first.message += (f" The {other.algorithm!r} algorithm did not solve it either (status "
+                      f"{other.status!r}: {other.message})")
+    return first
+
+
+def solve(model: ContactModel | fem.Model | PreparedModel,
+          interfaces: Sequence[Interface] | None = None,
+          algorithm: str = "compression", *, case=None, max_steps: int | None = None,
+          progress=None, confirm: bool = True) -> ContactResult:
+    """Contact analysis of ``model`` (a :class:`ContactModel`, a ``fem.Model`` with
+    ``interfaces``, or a :class:`PreparedModel`), by ``algorithm="compression"``
+    (artificial pre-compression) or ``"load"`` (increasing load; the gaps stay fixed,
+    the loads grow). Bad input raises :class:`~contactlcp.errors.ModelError`; numerical
+    outcomes are statuses. A verdict other than "solved" is confirmed by the other
+    algorithm before it is returned (``confirm=False``: as the algorithm ended; see
+    :func:`_confirmed`). ``progress(steps, parameter)`` is called after every LCP step
+    (see :func:`contactlcp.lcp.lemke`), e.g. for a progress display."""
+    if algorithm not in ALGORITHMS:
+        raise ModelError(f"algorithm = {algorithm!r}: expected one of {sorted(ALGORITHMS)}")
+    prep = model if isinstance(model, PreparedModel) else prepare(model, interfaces, case=case)
+    result = _run(prep, algorithm, max_steps, progress)
+    if confirm:
+        result = _confirmed(prep, result, max_steps, progress)
+    if result.solution is not None:
+        result.warnings.extend(result_warnings(result))
+    return result

@@ -265,9 +265,11 @@ def _body_line(b) -> str:
 
 
 def _interface_line(iface) -> str:
-    from contactlcp.contact.pairs import COULOMB, TRESCA
+    from contactlcp.contact.pairs import COULOMB, ROUGH, TRESCA
     other = f"body {iface.body_b!r}" if iface.body_b is not None else "a rigid base"
-    if iface.kind == COULOMB:
+    if iface.kind == ROUGH:
+        law = "rough (no slip while closed)"
+    elif iface.kind == COULOMB:
         law = f"Coulomb f = {iface.friction:g}"
     elif iface.kind == TRESCA:
         law = f"Tresca limit {iface.tresca:g}"

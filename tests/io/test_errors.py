@@ -133,12 +133,16 @@ def test_near_is_not_an_edge_selection():
     assert m.startswith("model.toml: loads[0].edges.near: 'near' selects one node, not edges")
 
 
-def test_negative_friction_passes_the_contact_layer_message_with_the_table():
+def test_negative_friction_names_the_field_and_the_range():
     m = message(edit("friction = 0.5", "friction = -0.5"))
-    # the rest of the text is the contact layer's (contact/pairs.py), passed through
-    assert m.startswith("model.toml: interfaces[0]: interface 'joint': friction = -0.5; "
-                        "expected ")
-    assert ">= 0" in m
+    assert m.startswith("model.toml: interfaces[0].friction: -0.5 is not a friction "
+                        "coefficient 0 <= f <= 1e+06")
+
+
+def test_a_huge_friction_coefficient_is_refused_with_rough_suggested():
+    m = message(edit("friction = 0.5", "friction = 1e300"))
+    assert m.startswith("model.toml: interfaces[0].friction: 1e+300 is not")
+    assert 'write friction = "rough"' in m
 
 
 def test_toml_syntax_error_gives_the_line():

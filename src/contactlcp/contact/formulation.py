@@ -3,8 +3,9 @@
 Unknowns ``z = (z_n, z_t⁺, z_t⁻)``: the gaps of all ``m`` pairs, then the slips in ``+t``
 and ``-t`` of the ``m_t`` pairs with a tangential link (Coulomb or Tresca; a frictionless
 pair has none, eq. 1). Complements ``w = (x_n, x_t⁺, x_t⁻)``: the normal forces and the
-friction reserves, ``x_t± = f x_n ± x_t`` (Coulomb, eq. 8) or ``r ± x_t`` (Tresca, limit
-force ``r``, eq. 2). With ``d = (z_n − g0, z_t⁺ − z_t⁻)`` and ``x = R d + R_F`` this is
+friction reserves, ``x_t± = f x_n ± x_t`` (Coulomb, eq. 8; divided by ``max(1, f)``; a
+rough pair is Coulomb with f = 1e6) or ``r ± x_t`` (Tresca, limit force
+``r``, eq. 2). With ``d = (z_n − g0, z_t⁺ − z_t⁻)`` and ``x = R d + R_F`` this is
 
     w = M z + q_load + q_fixed,
 
@@ -18,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from contactlcp.contact.pairs import COULOMB, Pairs
+from contactlcp.contact.pairs import COULOMB, ROUGH, TRESCA, Pairs
 
 __all__ = ["ContactLCP", "contact_lcp"]
 
@@ -28,7 +29,8 @@ class ContactLCP:
     """The LCP of a contact model and the map between its rows and the pairs.
 
     ``covering`` is the covering vector of the pre-compression algorithm: ``1`` on the
-    normal rows and ``max(1, f)`` on the reserves. It keeps ``x_t⁺ + x_t⁻ − 2 f x_n``
+    normal rows and ``max(1, f)`` on the reserves (``1`` on the reserve rows as they are
+    stored, divided by ``max(1, f)``). It keeps ``x_t⁺ + x_t⁻ − 2 f x_n``
     from becoming negative along the path, so a slipping pair opens (its normal force
     reaches zero) no later than its reserve runs out; with plain ``e`` and ``f > 1`` the
     reserve would run out first and the path would stop on the free slip of the pair.
@@ -79,27 +81,48 @@ class ContactLCP:
         return int(tan[k - m - mt]), "t-"
 
 
-def _expand(x: np.ndarray, pairs: Pairs, reserve: np.ndarray) -> np.ndarray:
-    """Link vector ``(x_n, x_t)`` -> ``(x_n, F x_n + x_t + r, F x_n − x_t + r)``."""
+def _reserve_rows(pairs: Pairs):
+    """Coefficients ``(a, b)`` of the reserve rows ``a x_n ± b x_t`` of the tangential
+    pairs, and the Tresca limits ``r``: the reserves ``f x_n ± x_t`` (Coulomb) divided by
+    ``max(1, f)``, so a large coefficient gives rows of the size of the others (a
+    positive factor on a row changes no solution and no pivot of the path: measured,
+    both algorithms solve a block on a block alike from f = 0.5 to 1e8; they fail at
+    1e12, and at the exact limit ``x_n ± 0``, whose rows tie with the normal row at
+    every step). A rough pair is Coulomb with f = 1e6. ``r ± x_t`` (Tresca)."""
+    tan = pairs.tangential
+    kind = pairs.kind[tan]
+    f = pairs.friction[tan]
+    coulomb = (kind == COULOMB) | (kind == ROUGH)
+    a = np.where(coulomb, f / np.maximum(1.0, f), 0.0)
+    b = np.where(coulomb, 1.0 / np.maximum(1.0, f), 1.0)
+    r = np.where(kind == TRESCA, pairs.limit[tan], 0.0)
+    return a, b, r
+
+
+def _expand(x: np.ndarray, pairs: Pairs, with_limit: bool) -> np.ndarray:
+    """Link vector (or matrix of columns) ``(x_n, x_t)`` -> ``(x_n, x_t⁺, x_t⁻)`` with
+    the reserves of :func:`_reserve_rows` (the Tresca limits only ``with_limit``)."""
     m = pairs.m
     tan = pairs.tangential
-    fn = pairs.friction[tan] * x[:m][tan] if x.ndim == 1 else pairs.friction[tan, None] * x[:m][tan]
-    xt = x[m:]
-    r = reserve if x.ndim == 1 else reserve[:, None]
-    return np.concatenate([x[:m], fn + xt + r, fn - xt + r])
+    a, b, r = _reserve_rows(pairs)
+    if x.ndim == 2:
+        a, b, r = a[:, None], b[:, None], r[:, None]
+    fn = a * x[:m][tan]
+    bt = b * x[m:]
+    rr = r if with_limit else 0.0 * r
+    return np.concatenate([x[:m], fn + bt + rr, fn - bt + rr])
 
 
 def contact_lcp(R: np.ndarray, R_F: np.ndarray, pairs: Pairs) -> ContactLCP:
     """Build ``M``, ``q_load``, ``q_fixed`` of eqs. (1), (2), (8), (9) for all pairs."""
     m = pairs.m
     tan = pairs.tangential
-    zero = np.zeros(tan.size)
-    rows = _expand(R, pairs, zero)                   # (m + 2 m_t) × links
+    rows = _expand(R, pairs, False)                  # (m + 2 m_t) × links
     M = np.hstack([rows[:, :m], rows[:, m:], -rows[:, m:]])
-    q_load = _expand(R_F, pairs, zero)
-    limit = np.where(pairs.kind[tan] == COULOMB, 0.0, pairs.limit[tan])
-    q_fixed = _expand(-R[:, :m] @ pairs.g0, pairs, limit)
-    f = pairs.friction[tan]
-    covering = np.concatenate([np.ones(m), np.maximum(1.0, f), np.maximum(1.0, f)])
+    q_load = _expand(R_F, pairs, False)
+    q_fixed = _expand(-R[:, :m] @ pairs.g0, pairs, True)
+    # the covering (1, max(1, f), max(1, f)) of the reserves f x_n ± x_t: 1 on the rows
+    # divided by max(1, f)
+    covering = np.ones(m + 2 * tan.size)
     z_start = np.concatenate([pairs.g0, np.zeros(2 * tan.size)])
     return ContactLCP(M, q_load, q_fixed, covering, z_start, pairs)

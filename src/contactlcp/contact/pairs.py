@@ -25,8 +25,16 @@ from contactlcp.fem import selection
 __all__ = ["Interface", "Pairs", "build_pairs", "without_fixed_pairs", "FRICTIONLESS",
            "COULOMB", "TRESCA"]
 
-FRICTIONLESS, COULOMB, TRESCA = 0, 1, 2
-KIND_NAMES = {FRICTIONLESS: "frictionless", COULOMB: "coulomb", TRESCA: "tresca"}
+FRICTIONLESS, COULOMB, TRESCA, ROUGH = 0, 1, 2, 3
+KIND_NAMES = {FRICTIONLESS: "frictionless", COULOMB: "coulomb", TRESCA: "tresca",
+              ROUGH: "rough"}
+#: the largest Coulomb coefficient accepted (the reserve rows are divided by f, so the
+#: LCP stays well scaled; both algorithms were checked to 1e8); "no slip" is
+#: ``friction="rough"``
+MAX_FRICTION = 1.0e6
+#: a rough interface is Coulomb friction with this coefficient: a pressed pair cannot
+#: slip unless its shear exceeds a million times its normal force
+ROUGH_FRICTION = 1.0e6
 
 
 @dataclass(frozen=True)
@@ -70,6 +78,8 @@ class Interface:
     def kind(self) -> int:
         if self.tresca is not None:
             return TRESCA
+        if isinstance(self.friction, str) and self.friction == "rough":
+            return ROUGH
         return COULOMB if self.friction > 0.0 else FRICTIONLESS
 
 
@@ -78,8 +88,8 @@ class Pairs:
     """All contact pairs of a model, as arrays (one entry per pair).
 
     ``node_a``, ``node_b`` global nodes (``-1`` for a rigid base), ``normal``, ``tangent``
-    ``(m, 2)``, ``g0`` initial gaps [m], ``kind`` (0 frictionless, 1 Coulomb, 2 Tresca),
-    ``friction`` f, ``limit`` Tresca limit force [N], ``length`` tributary length [m],
+    ``(m, 2)``, ``g0`` initial gaps [m], ``kind`` (0 frictionless, 1 Coulomb, 2 Tresca,
+    3 rough: Coulomb with f = ROUGH_FRICTION), ``friction`` f, ``limit`` Tresca limit force [N], ``length`` tributary length [m],
     ``thickness`` [m], ``interface`` index into ``names``, ``local_a`` the local node of
     A. ``tangential`` lists the pairs with a tangential link (all but frictionless).
     """
@@ -99,6 +109,8 @@ class Pairs:
     coords: np.ndarray
     names: tuple[str, ...]
     unmatched_b: dict[str, np.ndarray]
+    #: likely mistakes in the interfaces (see :mod:`contactlcp.contact.sanity`)
+    warnings: tuple[str, ...] = ()
 
     @property
     def m(self) -> int:
@@ -113,7 +125,8 @@ class Pairs:
         fields = {k: getattr(self, k)[keep] for k in (
             "node_a", "node_b", "normal", "tangent", "g0", "kind", "friction", "limit",
             "length", "thickness", "interface", "local_a", "coords")}
-        return Pairs(**fields, names=self.names, unmatched_b=self.unmatched_b)
+        return Pairs(**fields, names=self.names, unmatched_b=self.unmatched_b,
+                     warnings=self.warnings)
 
     def describe(self, i: int) -> str:
         x, y = self.coords[i]
@@ -212,16 +225,26 @@ def _vector2(iface: Interface, field: str, value):
 
 
 def _check_interface(iface: Interface) -> None:
-    if isinstance(iface.friction, str) or isinstance(iface.tresca, str):
-        raise ModelError(f"interface {iface.name!r}: friction and tresca must be numbers, "
-                         f"got {iface.friction!r} and {iface.tresca!r}")
-    try:
-        f_ok = bool(np.isfinite(float(iface.friction)) and float(iface.friction) >= 0.0)
-    except (TypeError, ValueError):
-        f_ok = False
-    if not f_ok:
-        raise ModelError(f"interface {iface.name!r}: friction = {iface.friction!r}; "
-                         "expected a coefficient f >= 0 (0 for frictionless contact)")
+    rough = iface.friction == "rough"
+    if (isinstance(iface.friction, str) and not rough) or isinstance(iface.tresca, str):
+        raise ModelError(f"interface {iface.name!r}: friction and tresca must be numbers "
+                         f"(or friction = 'rough' for no slip), got {iface.friction!r} and "
+                         f"{iface.tresca!r}")
+    if not rough:
+        try:
+            f_ok = bool(np.isfinite(float(iface.friction)) and float(iface.friction) >= 0.0)
+        except (TypeError, ValueError):
+            f_ok = False
+        if not f_ok:
+            raise ModelError(f"interface {iface.name!r}: friction = {iface.friction!r}; "
+                             "expected a coefficient f >= 0 (0 for frictionless contact)")
+        if float(iface.friction) > MAX_FRICTION:
+            raise ModelError(f"interface {iface.name!r}: friction = {iface.friction!r} is "
+                             f"above {MAX_FRICTION:g}; for contact without slip give "
+                             "friction = 'rough'")
+    elif iface.tresca is not None:
+        raise ModelError(f"interface {iface.name!r}: give either friction = 'rough' or "
+                         "tresca, not both")
     if iface.tresca is not None:
         _number(iface, "tresca", iface.tresca, 0.0)
     _number(iface, "match_tol", iface.match_tol, 0.0)
@@ -248,13 +271,10 @@ def _check_interface(iface: Interface) -> None:
 def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
     """Pairs of one interface as a dict of arrays."""
     _check_interface(iface)
-    if iface.friction is None or not np.isfinite(iface.friction) or iface.friction < 0:
-        raise ModelError(f"interface {iface.name!r}: friction = {iface.friction!r}; "
-                         "expected a coefficient f >= 0 (0 for frictionless contact)")
     if iface.tresca is not None and not (np.isfinite(iface.tresca) and iface.tresca >= 0):
         raise ModelError(f"interface {iface.name!r}: tresca = {iface.tresca!r}; expected a "
                          "limit shear stress >= 0")
-    if iface.tresca is not None and iface.friction > 0:
+    if iface.tresca is not None and iface.friction != "rough" and iface.friction > 0:
         raise ModelError(f"interface {iface.name!r}: give either friction (Coulomb) or "
                          "tresca (a limit shear stress), not both")
     A = model.body(iface.body_a)
@@ -297,6 +317,7 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
                 g = np.maximum(g, 0.0)
         nb = np.full(la.size, -1)
         unmatched = np.zeros(0, np.int64)
+        nb_geom = None
     else:
         B = model.body(iface.body_b)
         if B.name == A.name:
@@ -307,6 +328,11 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
             raise ModelError(f"interface {iface.name!r}: side B (body {B.name!r}) has no nodes")
         xb = B.mesh.nodes[lb]
         eb = _side_edges(B, lb)
+        nb_geom = None
+        if eb.size:
+            nb_out, nb_norm, _ = _edge_normals_at(B, lb, eb)
+            with np.errstate(invalid="ignore", divide="ignore"):
+                nb_geom = nb_out / nb_norm[:, None]
         if user_n is not None:
             nb_dir = np.broadcast_to(user_n, (lb.size, 2)).copy()
         else:
@@ -357,6 +383,7 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
                              f"(body {B.name!r}) face more than one node of side A; the two "
                              "meshes must match node to node")
         n = nb_dir[jb]
+        nb_geom = None if nb_geom is None else nb_geom[jb]
         g = _gaps_given(iface, xa)
         if g is None:
             g = np.maximum(gap[np.arange(len(xa)), pick], 0.0)
@@ -383,13 +410,53 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
         raise ModelError(f"interface {iface.name!r}: node {la[i]} of side A (body {A.name!r}) "
                          "lies on no edge of the side, so it has no tributary length for the "
                          "Tresca limit; give side nodes that form a contiguous surface")
+    warnings = _side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom)
     return dict(
+        warnings=warnings,
         node_a=dofmap.nodes(A.name, la), node_b=np.asarray(nb), normal=n, tangent=t, g0=g,
         kind=np.full(m, kind), friction=np.full(m, float(iface.friction) if kind == COULOMB
-                                                 else 0.0),
+                                                 else ROUGH_FRICTION if kind == ROUGH else 0.0),
         limit=limit, length=trib, thickness=np.full(m, float(thick)),
         interface=np.full(m, index), local_a=la, coords=xa,
     ), unmatched
+
+
+def _side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom) -> list[str]:
+    """Likely mistakes on one interface (valid input, probably not what was meant)."""
+    out = []
+    where = f"interface {iface.name!r}"
+    if na_out is not None and np.all(na_norm > 0) and user_n is None:
+        # side A's outward normal should face side B, i.e. point along −n (with a given
+        # normal, the check of the normal below says what is wrong)
+        facing = np.einsum("ij,ij->i", na_out / na_norm[:, None], n)
+        if np.mean(facing) > 0.5:
+            out.append(
+                f"{where}: side A (body {A.name!r}) faces away from side B: its outward "
+                f"normal points along the contact normal ({n[0, 0]:.3g}, {n[0, 1]:.3g}), "
+                "so body A lies between its contact nodes and side B. Side A is probably "
+                "the wrong face of the body (its top instead of its bottom?)")
+    if user_n is not None:
+        # the given normal against the geometry: B's outward normal, or A's inward one
+        geom = nb_geom if nb_geom is not None else (
+            -na_out / na_norm[:, None] if na_out is not None and np.all(na_norm > 0) else None)
+        if geom is not None and np.all(np.isfinite(geom)):
+            if np.mean(geom @ user_n) < -0.5:
+                out.append(
+                    f"{where}: the given normal ({user_n[0]:.3g}, {user_n[1]:.3g}) points "
+                    "from side A into side B, against the geometry of the surfaces; the "
+                    "contact normal points from side B into side A (e.g. normal = [0, 1] for "
+                    "a body A resting on B). A reversed normal makes the contact pull "
+                    "instead of push, and the model a mechanism")
+    if g.size and np.any(g > 0):
+        extent = float(np.ptp(A.mesh.nodes @ n.mean(axis=0))) if A.mesh.n_nodes > 1 else 0.0
+        i = int(np.argmax(g))
+        if extent > 0 and g[i] > 0.5 * extent:
+            out.append(
+                f"{where}: the initial gap at node {la[i]} of body {A.name!r} "
+                f"({xa[i, 0]:.4g}, {xa[i, 1]:.4g}) is {g[i]:.4g}, more than half the depth of "
+                f"the body itself ({extent:.4g}) along the normal: the two sides are far "
+                "apart. Check the sides (side A on the face that touches side B) and the gap")
+    return out
 
 
 def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
@@ -402,9 +469,10 @@ def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
         raise ModelError(f"interface names must be unique, got {names}")
     coords = dofmap.coords
     size = float(np.ptp(coords, axis=0).max()) if len(coords) else 1.0
-    parts, unmatched = [], {}
+    parts, unmatched, warnings = [], {}, []
     for k, iface in enumerate(interfaces):
         p, un = _interface_pairs(model, dofmap, iface, k, size)
+        warnings += p.pop("warnings")
         parts.append(p)
         unmatched[iface.name] = un
     cat = {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
@@ -415,7 +483,7 @@ def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
         body, local = dofmap.owner(g)
         raise ModelError(f"node {local} of body {body!r} is in two contact pairs as side A; "
                          "a node can be the contactor of one pair only")
-    return Pairs(**cat, names=tuple(names), unmatched_b=unmatched)
+    return Pairs(**cat, names=tuple(names), unmatched_b=unmatched, warnings=tuple(warnings))
 
 
 def without_fixed_pairs(pairs: Pairs, system) -> tuple[Pairs, list[str]]:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from contactlcp.contact.formulation import ContactLCP
-from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, Pairs
+from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA, Pairs
 from contactlcp.contact.stiffness import BasicSystem
 
 __all__ = ["PairTable", "recover", "Event", "events", "Mechanism", "mechanism"]
@@ -31,7 +31,8 @@ class PairTable:
     slip, ``direction`` of the slip (+1 along +t, −1 along −t, 0), ``sigma_n`` and
     ``tau`` contact stresses (force / (tributary length × thickness); NaN at a pair
     without tributary length, e.g. a single-node side of a continuum), ``limit`` the
-    friction limit force (f x_n or the Tresca limit; 0 for frictionless pairs).
+    friction limit force (f x_n or the Tresca limit; 0 for frictionless pairs; a rough
+    pair has f = 1e6).
     """
 
     x_n: np.ndarray
@@ -95,7 +96,9 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     x_n = x[:m].copy()
     x_t = np.zeros(m)
     x_t[tan] = x[m:]
-    limit = np.where(pairs.kind == COULOMB, pairs.friction * np.maximum(x_n, 0.0), pairs.limit)
+    coulomb = (pairs.kind == COULOMB) | (pairs.kind == ROUGH)   # rough: f = 1e6
+    limit = pairs.limit.copy()
+    limit[coulomb] = pairs.friction[coulomb] * np.maximum(x_n[coulomb], 0.0)
     limit[pairs.kind == FRICTIONLESS] = 0.0
 
     # reactions at supports: K u − f − (contact forces on the structure), with K acting
@@ -245,10 +248,10 @@ def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z,
             dofs = dofmap.node_dofs[dofmap.nodes(name)]
             mask[dofs[dofs >= 0]] = True
         worst_body = max(worst_body, _balance(dofmap, mask, total, known, floor))
-    coulomb = pairs.kind == COULOMB
+    coulomb = (pairs.kind == COULOMB) | (pairs.kind == ROUGH)
     cone = np.zeros(pairs.m)
     cone[coulomb] = np.abs(table.x_t[coulomb]) - pairs.friction[coulomb] * table.x_n[coulomb]
-    tres = pairs.kind == 2
+    tres = pairs.kind == TRESCA
     cone[tres] = np.abs(table.x_t[tres]) - pairs.limit[tres]
     return {
         "equilibrium": float(eq),

@@ -4,7 +4,7 @@ from side B into side A)."""
 
 from __future__ import annotations
 
-from contactlcp.contact.pairs import Interface, build_pairs
+from contactlcp.contact.pairs import MAX_FRICTION, Interface, build_pairs
 from contactlcp.io import selections
 from contactlcp.io.expressions import ExpressionError, compile_expression
 from contactlcp.io.fields import Table, passing
@@ -26,7 +26,16 @@ def interface(t: Table, model, dofmap, earlier: list) -> Interface:
     a, nodes_a = selections.side(t, "a", model, nodes_required=True)
     b, nodes_b = (selections.side(t, "b", model, nodes_required=True) if t.has("b")
                   else (None, None))                  # no side b: a rigid base
-    friction = t.number("friction", 0.0, "a friction coefficient f >= 0 (0: frictionless)")
+    expected_f = (f"a friction coefficient 0 <= f <= {MAX_FRICTION:g} (0: frictionless), or "
+                  "\"rough\" (no slip)")
+    if t.raw("friction", None) == "rough":
+        friction = "rough"
+    else:
+        friction = t.number("friction", 0.0, expected_f)
+        if not 0.0 <= friction <= MAX_FRICTION:
+            raise t.error("friction", f"{friction:g} is not {expected_f}" + (
+                "; for contact without slip write friction = \"rough\""
+                if friction > MAX_FRICTION else ""))
     tresca = t.number("tresca", None, "a limit shear stress [stress] >= 0")
     if isinstance(t.raw("gap", None), str):
         text = t.raw("gap")

@@ -21,7 +21,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import MaxNLocator
 
-from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, TRESCA
+from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA
 from contactlcp.errors import ModelError
 
 __all__ = ["contact_stress_figure", "deformed_shape_figure", "load_path_figure",
@@ -157,7 +157,7 @@ def _stress_panel(sub, result, index, unit, factor):
     kind = pairs.kind[idx]
     with np.errstate(divide="ignore", invalid="ignore"):
         limit = np.where(area > 0, table.limit[idx] / area, np.nan) / factor
-    limit[kind == FRICTIONLESS] = np.nan
+    limit[(kind == FRICTIONLESS) | (kind == ROUGH)] = np.nan  # none, or unbounded
     fallback = float(pairs.length[idx].max()) if idx.size else 1.0
 
     ax_n, ax_t = sub.subplots(2, 1, sharex=True)
@@ -172,9 +172,10 @@ def _stress_panel(sub, result, index, unit, factor):
                       label="$\\sigma_n$ (> 0 compression)"),
                Line2D([], [], color="#b2182b", marker="o", ms=3.5,
                       label="$\\tau$ (on A along t)")]
-    if np.any(kind != FRICTIONLESS):
-        what = ("limit $\\pm f\\,\\sigma_n$" if np.all(kind[kind != FRICTIONLESS] == COULOMB)
-                else "limit $\\pm\\tau_0$" if np.all(kind[kind != FRICTIONLESS] == TRESCA)
+    if np.any((kind != FRICTIONLESS) & (kind != ROUGH)):
+        limited = kind[(kind != FRICTIONLESS) & (kind != ROUGH)]
+        what = ("limit $\\pm f\\,\\sigma_n$" if np.all(limited == COULOMB)
+                else "limit $\\pm\\tau_0$" if np.all(limited == TRESCA)
                 else "friction limit")
         for sign, gid in ((1.0, "limit+"), (-1.0, "limit-")):
             # on top: where a pair slips, τ is on the limit line

@@ -1,0 +1,46 @@
+"""Verdicts of a contact analysis (issue 9): a mechanism is confirmed by the other
+algorithm before it is given, friction coefficients up to 1e6 solve like any other,
+and a rough interface does not slip. Block on block (bundled, N, m, Pa): the upper
+block carries 5e5 Pa × 2 m and 2.2e5 Pa × 2 m on its top plus its weight
+2500 × 9.81 × 2 m², so ΣN = 1,049,050 N and Σx_t = −440,000 N exactly."""
+
+from pathlib import Path
+
+import pytest
+
+from contactlcp.analysis import solve
+from contactlcp.io import loads
+
+BASE = (Path(__file__).parents[2] / "examples" / "block_on_block.toml").read_text()
+N_EXACT, T_EXACT = 5e5 * 2 + 2500 * 9.81 * 2, -2.2e5 * 2
+
+
+def model(friction: str):
+    return loads(BASE.replace("friction = 0.5", f"friction = {friction}"), "m").contact_model
+
+
+@pytest.mark.parametrize("algorithm", ["compression", "load"])
+@pytest.mark.parametrize("friction", ["5", "1e3", "1e6", '"rough"'])
+def test_large_friction_and_rough_solve_without_slip(friction, algorithm):
+    # before: f = 1e6 was a false mechanism, and the load algorithm failed from 3e3
+    res = solve(model(friction), algorithm=algorithm, confirm=False)
+    assert res.status == "solved", res.message
+    assert res.table.counts()["slip"] == 0
+    assert res.table.x_n.sum() == pytest.approx(N_EXACT, rel=1e-12)
+    assert res.table.x_t.sum() == pytest.approx(T_EXACT, rel=1e-12)
+
+
+def test_the_two_algorithms_agree_at_a_large_coefficient():
+    a = solve(model("1e4"), algorithm="compression", confirm=False)
+    b = solve(model("1e4"), algorithm="load", confirm=False)
+    assert abs(a.table.x_n - b.table.x_n).max() <= 1e-9 * N_EXACT
+    assert abs(a.table.x_t - b.table.x_t).max() <= 1e-9 * N_EXACT
+
+
+@pytest.mark.parametrize("algorithm", ["compression", "load"])
+def test_a_mechanism_is_confirmed_by_the_other_algorithm(algorithm):
+    # the push 0.44 MN against f (W + V) = 0.1 × 1.049 MN: the block slides
+    res = solve(model("0.1"), algorithm=algorithm)
+    assert res.status == "mechanism"
+    assert res.confirmed_by == ("load" if algorithm == "compression" else "compression")
+    assert "slides along +x" in res.message and "Confirmed by" in res.message
