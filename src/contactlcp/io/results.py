@@ -11,6 +11,12 @@ with ``repr`` (shortest text that reads back to the same number); a value that d
 exist (the rotation of a node without one, the stresses at a frame node) is an empty cell
 in CSV, ``null`` in JSON and NaN in the VTU file.
 
+Output folders (``--out``): :func:`prepare_output_dir` checks (and creates) the folder
+before anything is computed; :func:`write_outputs` writes one run's files so that the
+folder never mixes two runs: it first removes the files contactlcp writes
+(:data:`OUTPUT_FILES`, these exact names and nothing else) and writes ``summary.json``
+last, with ``"files"``: the names this run wrote.
+
 Library code: nothing here prints; :func:`write_all` returns the paths it wrote.
 """
 
@@ -19,6 +25,8 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -28,10 +36,139 @@ from contactlcp.errors import ModelError
 
 __all__ = ["units_of", "contact_columns", "node_columns", "node_records", "summary",
            "write_contact_csv", "write_nodes_csv", "write_summary", "write_vtu",
-           "write_all", "STATE_CODES"]
+           "write_all", "STATE_CODES", "OutputDirError", "prepare_output_dir",
+           "clear_outputs", "write_outputs", "OUTPUT_FILES", "FIGURE_FILES", "SOLVE_FILES",
+           "DEMO_FILES", "VERIFY_FILES"]
 
 #: contact_state point data of the VTU file
 STATE_CODES = {"none": 0, "open": 1, "stick": 2, "slip": 3}
+
+#: the figures of ``contactlcp.post.save_figures`` (without a prefix)
+FIGURE_FILES = ("contact_stress.png", "deformed_shape.png", "load_path.png")
+
+#: the files ``contactlcp solve --out`` writes (:func:`write_all` and the figures)
+SOLVE_FILES = ("summary.json", "contact.csv", "nodes.csv", "result.vtu") + FIGURE_FILES
+#: the files of ``contactlcp demo --out``
+DEMO_FILES = ("summary.json", "contact_compression.csv", "contact_load.csv")
+#: the files of ``contactlcp verify --out`` (its figures in ``figures/``)
+VERIFY_FILES = (("verification.md", "verification.csv")
+                + tuple(f"figures/three_plates_{a}_{f}" for a in ("compression", "load")
+                        for f in FIGURE_FILES)
+                + ("figures/two_bodies_zones.png", "figures/hertz_contact_stress.png"))
+#: every file contactlcp writes into an output folder, relative to it.
+#: :func:`write_outputs` removes these names, and only these, before a run writes: a file
+#: of another run (of any command) never stays next to the new ones.
+OUTPUT_FILES = tuple(dict.fromkeys(SOLVE_FILES + DEMO_FILES + VERIFY_FILES))
+
+#: the manifest entry of ``summary.json``: the files of the run that wrote it
+MANIFEST = "files"
+
+
+class OutputDirError(ModelError):
+    """An output folder that cannot be used (bad input: exit code 1 of the command line)."""
+
+
+def prepare_output_dir(path, files: tuple[str, ...] = OUTPUT_FILES,
+                       option: str | None = "--out") -> Path:
+    """Check an output folder before a run computes anything: create it (and its parents)
+    if missing, make sure it is a folder one can write in, and that none of ``files``
+    (the names the run will write, e.g. :data:`SOLVE_FILES`) is a folder, nor the folder
+    of one a file. Nothing is removed here. Raises :class:`OutputDirError` naming
+    ``option`` and the path as given, with what to do; returns the folder."""
+    given = str(path)
+    out = Path(path)
+
+    def fail(what: str, todo: str = "give another folder name"):
+        raise OutputDirError(f"{option + ' ' if option else ''}{given}: {what}; {todo}")
+
+    if out.exists() and not out.is_dir():
+        fail("is a file, not a folder", "give a folder name")
+    if not out.is_dir():
+        for parent in out.parents:
+            if parent.exists():
+                if not parent.is_dir():
+                    fail(f"{parent} is a file, not a folder", "give a folder name")
+                break
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except PermissionError:
+            fail("cannot create the folder (permission denied)",
+                 "give a folder you can write to")
+        except OSError as exc:
+            fail(f"cannot create the folder ({exc.strerror or exc})")
+    try:  # os.access is not enough (root, read-only file systems, ACLs): try it
+        fd, probe = tempfile.mkstemp(prefix=".contactlcp-", dir=out)
+    except OSError as exc:
+        why = "permission denied" if isinstance(exc, PermissionError) else (
+            exc.strerror or str(exc))
+        fail(f"cannot write in this folder ({why})", "give a folder you can write to")
+    else:
+        os.close(fd)
+        os.unlink(probe)
+    for name in files:
+        target = out / name
+        if target.is_dir() and not target.is_symlink():
+            fail(f"{target} is a folder, but contactlcp writes a file of that name",
+                 "move it away or give another folder")
+        sub = target.parent
+        if sub != out and sub.exists() and not sub.is_dir():
+            fail(f"{sub} is a file, but contactlcp writes into a folder of that name",
+                 "move it away or give another folder")
+    return out
+
+
+def clear_outputs(out_dir, files: tuple[str, ...] = OUTPUT_FILES) -> list[Path]:
+    """Remove ``files`` (names relative to ``out_dir``: the files contactlcp writes) from
+    ``out_dir``; any other file, and every folder, stays. Returns the paths removed."""
+    out = Path(out_dir)
+    removed = []
+    for name in files:
+        target = out / name
+        if target.is_symlink() or target.is_file():
+            target.unlink()
+            removed.append(target)
+    return removed
+
+
+def write_outputs(out_dir, steps, summary: dict | None = None,
+                  files: tuple[str, ...] = OUTPUT_FILES) -> list[Path]:
+    """Write one run's files into ``out_dir`` (an existing folder, see
+    :func:`prepare_output_dir`) so that it holds that run's files only: remove ``files``
+    left by an earlier run (:func:`clear_outputs`), call every ``step(out_dir)`` (it
+    writes and returns a path or a list of paths), then, with a ``summary``, write
+    ``summary.json`` last: ``summary`` plus ``"files"``, the names written (relative to
+    the folder, ``summary.json`` first). If a step fails, the files written so far are
+    removed again and the error goes on: no summary and no partial set of files. Returns
+    the paths, ``summary.json`` first."""
+    out = Path(out_dir)
+    clear_outputs(out, files)
+    paths: list[Path] = []
+    try:
+        for step in steps:
+            written = step(out)
+            paths += [Path(written)] if isinstance(written, (str, os.PathLike)) else [
+                Path(p) for p in written]
+        if summary is not None:
+            names = ["summary.json"] + [_relative(p, out) for p in paths]
+            record = dict(summary)
+            record[MANIFEST] = names
+            text = json.dumps(_finite(record), indent=2, allow_nan=False) + "\n"
+            final = out / "summary.json"
+            tmp = out / ".summary.json.tmp"
+            tmp.write_text(text)
+            os.replace(tmp, final)
+            paths.insert(0, final)
+    except BaseException:
+        clear_outputs(out, files + (".summary.json.tmp",))
+        raise
+    return paths
+
+
+def _relative(path: Path, out: Path) -> str:
+    try:
+        return path.relative_to(out).as_posix()
+    except ValueError:
+        return str(path)
 
 
 def units_of(units: dict | None) -> dict[str, str]:
@@ -284,18 +421,25 @@ def write_vtu(result, path) -> Path:
     return path
 
 
-def write_all(result, out_dir, units: dict | None = None, **extra) -> list[Path]:
+def write_all(result, out_dir, units: dict | None = None, figures=None,
+              **extra) -> list[Path]:
     """Every data file that applies into ``out_dir`` (created if needed): ``summary.json``
     always; ``contact.csv`` when there is a per-pair table; ``nodes.csv`` and
-    ``result.vtu`` when there is a displacement field (not for a mechanism). ``extra``
-    goes into the summary. The figures are :func:`contactlcp.post.save_figures` (``io``
-    does not draw). Returns the paths written."""
+    ``result.vtu`` when there is a displacement field (not for a mechanism); then
+    ``figures(out_dir)`` if given (e.g. :func:`contactlcp.post.save_figures`: ``io`` does
+    not draw), which returns the paths it wrote. ``extra`` goes into the summary. Through
+    :func:`write_outputs`: the files of an earlier run are removed first (a mechanism
+    after a solved run leaves no stale ``contact.csv``), ``summary.json`` is written last
+    and lists the files (``"files"``). Returns the paths written, ``summary.json``
+    first."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    paths = [write_summary(result, out / "summary.json", units, **extra)]
+    steps = []
     if result.table is not None:
-        paths.append(write_contact_csv(result, out / "contact.csv", units))
+        steps.append(lambda d: write_contact_csv(result, d / "contact.csv", units))
     if result.solution is not None:
-        paths.append(write_nodes_csv(result, out / "nodes.csv", units))
-        paths.append(write_vtu(result, out / "result.vtu"))
-    return paths
+        steps.append(lambda d: write_nodes_csv(result, d / "nodes.csv", units))
+        steps.append(lambda d: write_vtu(result, d / "result.vtu"))
+    if figures is not None:
+        steps.append(figures)
+    return write_outputs(out, steps, summary(result, units, **extra))
