@@ -11,7 +11,6 @@ an internal error; 4 verification failed. Library code never prints; this module
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import textwrap
@@ -35,7 +34,8 @@ STATUS_EXIT = {"solved": EXIT_SOLVED, "mechanism": EXIT_NO_SOLUTION, "ray": EXIT
 EXIT_CODES = (
     "exit codes:\n"
     "  0  solved (check: the model is valid; verify: every check passed)\n"
-    "  1  bad input: the message names the file, table and field (or the option)\n"
+    "  1  bad input: the message names the file, table and field (or the option),\n"
+    "     or an --out folder that cannot be used (a file, not writable); nothing is solved\n"
     "  2  solved with status mechanism (an LCP ray): the loads cannot be carried\n"
     "     through the contacts; the message says which body moves how\n"
     "  3  no result: status failed (numerical trouble) or max_steps (step limit),\n"
@@ -95,6 +95,8 @@ def _print_result(result: ContactResult, seconds: float) -> None:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
+    out = (result_files.prepare_output_dir(args.out, result_files.DEMO_FILES) if args.out
+           else None)
     model = three_plates()
     print("ContactLCP demo: the seed's three plates with gaps (method.md §8, example 3)")
     print("  three plates 2 m x 8 m, 0.01 m gaps, bases fixed, plane stress, E = 3.5e4 MPa, "
@@ -116,15 +118,11 @@ def cmd_demo(args: argparse.Namespace) -> int:
               f"{np.abs(a.table.x_n - b.table.x_n).max() / scale:.1e}, states "
               f"{'identical' if same else 'DIFFERENT'}; steps {a.steps} and {b.steps} "
               "(the seed's program: 142)")
-    if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        summary = {}
-        for algorithm, (res, dt) in results.items():
-            _write_pairs(out / f"contact_{algorithm}.csv", res)
-            summary[algorithm] = _summary(res, dt)
-        (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=False)
-                                            + "\n")
+    if out is not None:  # summary.json last, with the list of files
+        steps = [lambda d, a=a, r=r: result_files.write_contact_csv(
+            r, d / f"contact_{a}.csv") for a, (r, _) in results.items()]
+        result_files.write_outputs(out, steps, {a: _summary(r, dt)
+                                                for a, (r, dt) in results.items()})
         print(f"results written to {out}/ (contact_compression.csv, contact_load.csv, "
               "summary.json)")
     ok = all(r.success for r, _ in results.values())
@@ -228,6 +226,8 @@ def _print_solve(mf, result: ContactResult, seconds: float, units: dict) -> None
 
 def cmd_solve(args: argparse.Namespace) -> int:
     mf = _load(args.model)
+    out = (result_files.prepare_output_dir(args.out, result_files.SOLVE_FILES) if args.out
+           else None)  # checked before solving
     units = result_files.units_of(mf.units)
     algorithm = args.algorithm or mf.solver["algorithm"]
     max_steps = args.max_steps if args.max_steps is not None else mf.solver["max_steps"]
@@ -239,13 +239,14 @@ def cmd_solve(args: argparse.Namespace) -> int:
         display.close()
     seconds = time.perf_counter() - t0
     _print_solve(mf, result, seconds, units)
-    if args.out:
-        out = Path(args.out)
-        paths = result_files.write_all(result, out, mf.units, source=str(mf.source),
-                                       title=mf.title, seconds=seconds)
+    if out is not None:  # the earlier run's files go first; summary.json lists the new
+        figures = None
         if not args.no_figures:
             from contactlcp.post import save_figures
-            paths += save_figures(result, out, stress_unit=(units["stress"], 1.0))
+            figures = lambda d: save_figures(result, d, stress_unit=(units["stress"], 1.0))
+        paths = result_files.write_all(result, out, mf.units, figures=figures,
+                                       source=str(mf.source), title=mf.title,
+                                       seconds=seconds)
         print(f"written to {out}/: {', '.join(p.name for p in paths)}")
     code = STATUS_EXIT.get(result.status, EXIT_INTERNAL)
     if code != EXIT_SOLVED:  # the message is in the summary above; say why the code
@@ -343,6 +344,8 @@ def cmd_verify(args: argparse.Namespace) -> int:
     from contactlcp.verify import run, to_csv, to_markdown
     from contactlcp.verify.suite import write_figures
 
+    out = (result_files.prepare_output_dir(args.out, result_files.VERIFY_FILES) if args.out
+           else None)
     try:
         rows, seconds = run(args.case)
     except ValueError as exc:  # an unknown case name
@@ -355,18 +358,23 @@ def cmd_verify(args: argparse.Namespace) -> int:
     checked = [r for r in rows if r.passed is not None]
     print(f"{len(checked) - len(failed)} passed, {len(failed)} failed "
           f"({len(rows) - len(checked)} rows for comparison only)")
-    if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        figures = write_figures(out, args.case)
-        pictures = "".join(f"![{p.stem}](figures/{p.name})\n\n" for p in figures)
-        (out / "verification.md").write_text(
-            "# Verification\n\nGenerated by `contactlcp verify --out docs`. Each row compares "
-            "a computed value with its reference; tolerances are relative (absolute for a "
-            "zero reference). Rows marked *info* are shown for comparison (published values "
-            "that are not the reference, step counts next to the seed's, zones).\n\n"
-            + table + ("\n## Figures\n\n" + pictures if pictures else ""))
-        to_csv(rows, out / "verification.csv")
+    if out is not None:
+        figures = []
+
+        def write(d: Path) -> list[Path]:  # an earlier run's files go first
+            figures[:] = write_figures(d, args.case)
+            pictures = "".join(f"![{p.stem}](figures/{p.name})\n\n" for p in figures)
+            (d / "verification.md").write_text(
+                "# Verification\n\nGenerated by `contactlcp verify --out docs`. Each row "
+                "compares a computed value with its reference; tolerances are relative "
+                "(absolute for a zero reference). Rows marked *info* are shown for "
+                "comparison (published values that are not the reference, step counts next "
+                "to the seed's, zones).\n\n"
+                + table + ("\n## Figures\n\n" + pictures if pictures else ""))
+            to_csv(rows, d / "verification.csv")
+            return [*figures, d / "verification.md", d / "verification.csv"]
+
+        result_files.write_outputs(out, [write])
         print(f"written {out}/verification.md, {out}/verification.csv and "
               f"{len(figures)} figures in {out}/figures")
     return EXIT_VERIFY_FAILED if failed else EXIT_SOLVED
@@ -409,7 +417,9 @@ def build_parser() -> argparse.ArgumentParser:
                          "load (default: the file's [solver] algorithm)")
     solve_p.add_argument("--max-steps", type=int, metavar="N",
                          help="step limit (default: the file's [solver] max_steps)")
-    solve_p.add_argument("--out", metavar="DIR", help="write the result files here")
+    solve_p.add_argument("--out", metavar="DIR", help="write the result files here "
+                         "(created if missing; contactlcp's files of an earlier run there "
+                         "are removed, other files stay; summary.json lists the files)")
     solve_p.add_argument("--no-figures", action="store_true",
                          help="with --out: leave out the PNG figures")
     solve_p.set_defaults(func=cmd_solve)
@@ -431,7 +441,8 @@ def build_parser() -> argparse.ArgumentParser:
                           "the results."),
                           epilog=EXIT_CODES)
     demo.add_argument("--out", metavar="DIR", help="write contact_<algorithm>.csv and "
-                      "summary.json here")
+                      "summary.json here (contactlcp's files of an earlier run there are "
+                      "removed, other files stay)")
     demo.set_defaults(func=cmd_demo)
     verify = sub.add_parser("verify", help="run the verification suite and print its table",
                             formatter_class=fmt,
@@ -441,8 +452,9 @@ def build_parser() -> argparse.ArgumentParser:
     verify.add_argument("--case", action="append", metavar="NAME",
                         help="run only this case (repeatable): bar, beam, three_plates, "
                         "hertz, punch, two_bodies, block, plate_on_plate, retaining_wall")
-    verify.add_argument("--out", metavar="DIR", help="write verification.md and "
-                        "verification.csv here")
+    verify.add_argument("--out", metavar="DIR", help="write verification.md, "
+                        "verification.csv and figures/ here (contactlcp's files of an "
+                        "earlier run there are removed, other files stay)")
     verify.set_defaults(func=cmd_verify)
     return parser
 
