@@ -35,7 +35,7 @@ EXIT_CODES = (
     "exit codes:\n"
     "  0  solved (check: the model is valid; verify: every check passed)\n"
     "  1  bad input: the message names the file, table and field (or the option),\n"
-    "     or an --out folder that cannot be used (a file, not writable); nothing is solved\n"
+    "     or an --out folder that cannot be used (a file, not writable)\n"
     "  2  solved with status mechanism (an LCP ray): the loads cannot be carried\n"
     "     through the contacts; the message says which body moves how\n"
     "  3  no result: status failed (numerical trouble) or max_steps (step limit),\n"
