@@ -21,6 +21,7 @@ import numpy as np
 
 from contactlcp import __version__
 from contactlcp.analysis import ALGORITHMS, CHECK_LIMITS, ContactResult, solve
+from contactlcp.contact.sanity import largest_displacement
 from contactlcp.errors import ModelError
 from contactlcp.examples import three_plates
 from contactlcp.io import results as result_files
@@ -213,6 +214,11 @@ def _print_solve(mf, result: ContactResult, seconds: float, units: dict) -> None
     if result.table is not None:
         _print_checks(result)
         _print_extremes(result, units["stress"])
+        big = largest_displacement(result.solution)
+        if big is not None:
+            print(f"  largest displacement |u| {big['value']:.4e} {units['length']} at node "
+                  f"{big['node']} of body {big['body']!r} ({big['x']:.4g}, {big['y']:.4g}); "
+                  f"model size {big['model_size']:.4g}")
         c = result.table.counts()
         print(f"  zones: {c['stick']} stick, {c['slip']} slip, {c['open']} open")
         if len(result.pairs.names) > 1:
@@ -222,6 +228,8 @@ def _print_solve(mf, result: ContactResult, seconds: float, units: dict) -> None
                 print(f"    {name:<20} {n['stick']} stick, {n['slip']} slip, {n['open']} open")
     for note in result.notes:
         print(f"  note: {note}")
+    for warning in result.warnings:
+        print(f"  warning: {warning}")
 
 
 def cmd_solve(args: argparse.Namespace) -> int:

@@ -17,7 +17,7 @@ import numpy as np
 from contactlcp.fem import Gravity
 from contactlcp.fem.loads import combination
 
-__all__ = ["model_warnings", "result_warnings", "SMALL_DISPLACEMENT"]
+__all__ = ["model_warnings", "result_warnings", "largest_displacement", "SMALL_DISPLACEMENT"]
 
 #: the largest displacement, as a fraction of the model size, that small-displacement
 #: theory (which the method assumes) is taken to cover before a warning
@@ -49,26 +49,35 @@ def _has_weight(body) -> bool:
     return bool(body.material.density)
 
 
+def largest_displacement(solution) -> dict | None:
+    """The largest nodal displacement ``|(u, v)|`` of a solution and where it is:
+    ``{"value", "body", "node" (local), "x", "y", "model_size"}``; None without nodes."""
+    dm = solution.dofs
+    coords = dm.coords
+    nd = dm.node_dofs
+    u = np.hypot(solution.u[nd[:, 0]], solution.u[nd[:, 1]])
+    if not u.size:
+        return None
+    k = int(np.argmax(u))
+    body, local = dm.owner(k)
+    size = float(np.ptp(coords, axis=0).max()) if len(coords) > 1 else 0.0
+    return {"value": float(u[k]), "body": body, "node": int(local),
+            "x": float(coords[k, 0]), "y": float(coords[k, 1]), "model_size": size}
+
+
 def result_warnings(result) -> list[str]:
     """Warnings on a solution: displacements too large for small-displacement theory
     (typically E in MPa or GPa while the loads are in N, or a load in N given in kN)."""
-    sol = result.solution
-    if sol is None:
+    if result.solution is None:
         return []
-    dm = sol.dofs
-    coords = dm.coords
-    size = float(np.ptp(coords, axis=0).max()) if len(coords) > 1 else 0.0
-    nd = dm.node_dofs
-    u = np.hypot(sol.u[nd[:, 0]], sol.u[nd[:, 1]])
-    if not u.size or size <= 0:
+    big = largest_displacement(result.solution)
+    if big is None or big["model_size"] <= 0:
         return []
-    k = int(np.argmax(u))
-    umax = float(u[k])
+    umax, size = big["value"], big["model_size"]
     if umax <= SMALL_DISPLACEMENT * size:
         return []
-    body, local = dm.owner(k)
-    return [f"the largest displacement, {umax:.4g} at node {local} of body {body!r} "
-            f"({coords[k, 0]:.4g}, {coords[k, 1]:.4g}), is {umax / size:.3g} times the model "
-            f"size ({size:.4g}): small-displacement theory does not hold there. Check that "
-            "Young's moduli, loads and lengths are in one consistent set of units (e.g. E "
-            "in Pa with loads in N and lengths in m, not E in MPa)"]
+    return [f"the largest displacement, {umax:.4g} at node {big['node']} of body "
+            f"{big['body']!r} ({big['x']:.4g}, {big['y']:.4g}), is {umax / size:.3g} times "
+            f"the model size ({size:.4g}): small-displacement theory does not hold there. "
+            "Check that Young's moduli, loads and lengths are in one consistent set of "
+            "units (e.g. E in Pa with loads in N and lengths in m, not E in MPa)"]

@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from contactlcp import fem
+from contactlcp.contact.sanity import largest_displacement
 from contactlcp.errors import ModelError
 
 __all__ = ["units_of", "contact_columns", "node_columns", "node_records", "summary",
@@ -298,8 +299,9 @@ def _finite(v):
 def summary(result, units: dict | None = None, **extra) -> dict:
     """What ``summary.json`` holds: status, message, algorithm, steps, timings per phase
     [s], the checks (relative), the LCP residual ``max |min(z, w)|`` (absolute), the model
-    size, zone counts, extreme contact stresses,
-    the mechanism (if any), events as text, notes, the units. ``extra`` entries (e.g.
+    size, zone counts, extreme contact stresses, the largest displacement and where,
+    the mechanism (if any), the algorithm that confirmed a verdict (or None), warnings
+    of likely mistakes, events as text, notes, the units. ``extra`` entries (e.g.
     ``model=``, ``title=``, ``seconds=``) come first."""
     system = result.basic.system
     dofs = system.dofs
@@ -336,6 +338,10 @@ def summary(result, units: dict | None = None, **extra) -> dict:
                             "moving": list(result.mechanism.moving),
                             "bodies": {k: list(v) for k, v in result.mechanism.bodies.items()},
                             "pairs": [int(i) for i in result.mechanism.pairs]}
+    if result.solution is not None:
+        out["max_displacement"] = largest_displacement(result.solution)
+    out["confirmed_by"] = result.confirmed_by
+    out["warnings"] = list(result.warnings)
     out["events"] = [e.text for e in result.events]
     out["notes"] = list(result.notes)
     out["units"] = units_of(units)
