@@ -62,3 +62,14 @@ def test_warnings_are_written_to_the_summary(tmp_path, field):
     main(["solve", str(path), "--out", str(tmp_path / "out"), "--no-figures"])
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert (len(summary["warnings"]) > 0) == (field == "top")
+
+
+def test_no_support_at_all_is_named_as_such():
+    from contactlcp.errors import ModelError
+    text = BASE.replace('[[supports]]\nbody = "lower"\nnodes = "bottom"\ndofs = "uv"\n', "")
+    with pytest.raises(ModelError) as e:
+        solved(text)
+    msg = str(e.value)
+    # before: "... singular although every body is held", which is false
+    assert "no support at all" in msg and "although every body is held" not in msg
+    assert "bodies 'lower', 'upper' can move together freely" in msg

@@ -78,7 +78,10 @@ class FloatingModes:
         nd = dm.node_dofs
         cols, rows, vals, pinned = [], [], [], []
         k = 0
+        #: (motion, first column, last column + 1) of every part with free modes
+        self.parts = []
         for motion in rigid_motions(system):
+            self.parts.append((motion, k, k + len(motion.basis)))
             X = dm.coords[motion.nodes]
             scale = max(float(np.ptp(X, axis=0).max()), 1e-300)
             xs, ys = (X - motion.centre).T / scale
@@ -284,20 +287,39 @@ def _free_with_links(system: LinearSystem, B: sp.csr_matrix, motion) -> np.ndarr
 
 def _saddle_failure(system: LinearSystem, pairs: Pairs, B) -> str:
     """Why the basic system is singular, in words."""
-    free = []
-    for motion in rigid_motions(system):
-        basis = _free_with_links(system, B, motion)
-        if len(basis):
-            X = system.dofs.coords[motion.nodes]
-            scale = max(float(np.ptp(X, axis=0).max()), 1e-300)
-            words = ", ".join(describe_motions(basis, motion.centre, scale))
-            who = ", ".join(repr(b) for b in motion.bodies)
-            free.append(f"body {who} can move freely ({words}) even with every contact "
-                        "link closed")
-    if free:
-        return ("the system is a mechanism: " + "; ".join(free) + ". Add supports that "
-                "hold it, or friction on its contact (a frictionless contact has no "
-                "tangential link)")
+    modes = FloatingModes(system)
+    if modes.k:
+        # the combinations of the parts' free rigid motions that no contact link
+        # restrains: parts held only by each other (no support anywhere) move together
+        BT = (B[:, system.free] @ modes.T).toarray() if B.shape[0] else np.zeros((0, modes.k))
+        if BT.size and np.abs(BT).max() > 0:
+            _, sv, vt = np.linalg.svd(BT)
+            rank = int((sv > 1e-10 * sv[0]).sum())
+            null = vt[rank:]
+        else:
+            null = np.eye(modes.k)
+        if len(null):
+            who, words = [], None
+            for motion, c0, c1 in modes.parts:
+                part = null[:, c0:c1] @ motion.basis        # each null vector's motion
+                if np.abs(part).max() <= 1e-8:
+                    continue
+                who += list(motion.bodies)
+                if words is None:
+                    u, sv2, vt2 = np.linalg.svd(part, full_matrices=False)
+                    span = vt2[:int((sv2 > 1e-8 * sv2[0]).sum())]
+                    X = system.dofs.coords[motion.nodes]
+                    scale = max(float(np.ptp(X, axis=0).max()), 1e-300)
+                    words = ", ".join(describe_motions(span, motion.centre, scale))
+            names = ("body " if len(who) == 1 else "bodies ") + ", ".join(repr(b) for b in who)
+            move = "can move" if len(who) == 1 else "can move together"
+            if not system.fixed.size and not np.any(pairs.node_b < 0):
+                return (f"the system is a mechanism: the model has no support at all and no "
+                        f"rigid base, so {names} {move} freely ({words}). Add supports "
+                        "([[supports]], e.g. the base of the lowest body fixed in u and v)")
+            return (f"the system is a mechanism: {names} {move} freely ({words}) even "
+                    "with every contact link closed. Add supports that hold it, or friction "
+                    "on its contact (a frictionless contact has no tangential link)")
     Bf = B[:, system.free]
     empty = np.flatnonzero(np.asarray(abs(Bf).sum(axis=1)).ravel() == 0)
     if empty.size:
@@ -305,9 +327,14 @@ def _saddle_failure(system: LinearSystem, pairs: Pairs, B) -> str:
         p = i if i < pairs.m else int(pairs.tangential[i - pairs.m])
         return (f"the link of {pairs.describe(p)} joins two fixed points (both nodes are "
                 "supported in its direction); remove the support or the pair")
+    diag = np.abs(system.K.diagonal())
+    if diag.size and not np.all(np.isfinite(diag)) or (diag.size and diag.max() < 1e-200):
+        return ("the stiffness matrix is not usable (its entries are not finite or "
+                f"vanish: largest diagonal {diag.max():.3g}); check Young's moduli, "
+                "thicknesses and areas")
     return ("the basic system (every contact link closed) is singular although every "
-            "body is held: two links act on the same motion, or the model has an internal "
-            "mechanism; check duplicated pairs, normals and hinges")
+            "body is held by supports or links: two links act on the same motion, or the "
+            "model has an internal mechanism; check duplicated pairs, normals and hinges")
 
 
 def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
