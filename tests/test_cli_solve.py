@@ -215,7 +215,7 @@ def test_check_reports_pairs_and_unmatched_nodes(tmp_path, capsys):
     assert "4 unmatched nodes of body 'lower'" in out
     for node, x in ((52, -0.5), (53, -0.25), (63, 2.25), (64, 2.5)):
         assert f"{node} ({x:.4g}, 0)" in out
-    assert "the model is valid (not solved)" in out
+    assert "the model is valid and ready to solve (not solved)" in out
 
 
 def test_check_counts_pairs_left_out(capsys):
@@ -253,3 +253,25 @@ def test_help_exits_0_and_lists_the_exit_codes(argv, capsys):
     out = capsys.readouterr().out
     assert "exit codes:" in out and "2  solved with status mechanism" in out
     assert "3  no result: status failed" in out and "1  bad input" in out
+
+
+def test_check_prints_the_load_resultant_of_each_case(capsys):
+    assert main(["check", str(BLOCK)]) == 0
+    out = capsys.readouterr().out
+    # pressure 5e5 Pa × 2 m plus the weight 2500 × 9.81 × (2 + 3) m²; push 2.2e5 × 2 m
+    fy = -(5e5 * 2 + 2500 * 9.81 * 5)
+    line = next(l for l in out.splitlines() if "case 'default'" in l)
+    assert float(line.split("Fx")[1].split()[0]) == pytest.approx(4.4e5, rel=1e-12)
+    assert float(line.split("Fy")[1].split()[0]) == pytest.approx(fy, rel=1e-5)
+
+
+def test_check_rejects_what_solve_rejects(tmp_path, capsys):
+    # no support at all: before, check said "valid" and solve failed
+    text = BLOCK.read_text().replace(
+        '[[supports]]\nbody = "lower"\nnodes = "bottom"\ndofs = "uv"\n', "")
+    path = tmp_path / "free.toml"
+    path.write_text(text)
+    assert main(["check", str(path)]) == 1
+    err = capsys.readouterr().err
+    assert "no support at all" in err and str(path) in err
+    assert main(["solve", str(path)]) == 1

@@ -150,6 +150,8 @@ class PreparedModel:
     notes: list[str] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+    #: every pair matched, before the supported ones were left out
+    all_pairs: Pairs | None = None
 
     def load_resultants(self) -> dict[str, np.ndarray]:
         """Resultant ``(Fx, Fy, M about the origin)`` of each load case of the model
@@ -182,7 +184,8 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
     timings = {}
     t0 = time.perf_counter()
     system = fem.assemble(fem_model, case)
-    pairs, notes = without_fixed_pairs(build_pairs(fem_model, system.dofs, interfaces), system)
+    all_pairs = build_pairs(fem_model, system.dofs, interfaces)
+    pairs, notes = without_fixed_pairs(all_pairs, system)
     t1 = time.perf_counter()
     timings["assembly"] = t1 - t0
     basic = basic_system(system, pairs)
@@ -190,7 +193,7 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
     timings["contact stiffness"] = time.perf_counter() - t1
     warnings = list(pairs.warnings) + model_warnings(system, pairs)
     return PreparedModel(fem_model, interfaces, system, pairs, basic, lcp, notes, warnings,
-                         timings)
+                         timings, all_pairs)
 
 
 def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactResult:

@@ -288,19 +288,20 @@ def _interface_line(iface) -> str:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    """Validate a model file and describe it; nothing is solved (no contact stiffness)."""
-    from contactlcp import fem
-    from contactlcp.contact.pairs import build_pairs, without_fixed_pairs
-
+    """Validate a model file and describe it: everything up to the LCP is done (assembly,
+    pairs, the factorization of the basic system and the contact stiffness matrix), so a
+    model that passes can be solved; nothing is pivoted."""
     mf = _load(args.model)
     cm, model = mf.contact_model, mf.model
-    try:
-        system = fem.assemble(model, cm.case)
-        all_pairs = build_pairs(model, system.dofs, cm.interfaces) if cm.interfaces else None
-        pairs, notes = (without_fixed_pairs(all_pairs, system) if all_pairs is not None
-                        else (None, []))
-    except ModelError as exc:
-        raise _in_file(mf, exc) from None
+    if not cm.interfaces:
+        print(f"error: {mf.source}: interfaces: the model has no contact interface; add "
+              "one ([[interfaces]])", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    t0 = time.perf_counter()
+    prepared = mf.prepare()                     # names the file in a ModelError
+    seconds = time.perf_counter() - t0
+    system, pairs, notes = prepared.system, prepared.pairs, prepared.notes
+    all_pairs = prepared.all_pairs                 # with the pairs left out
     dofs = system.dofs
     units = result_files.units_of(mf.units)
     print(f"{mf.source}: {mf.title}" if mf.title else mf.source)
@@ -320,33 +321,35 @@ def cmd_check(args: argparse.Namespace) -> int:
     n_loads = sum(len(v) for v in model.load_cases.values())
     print(f"  loads: {n_loads} in {_n(len(model.load_cases), 'case')}; solved combination: "
           f"{case}")
-    if pairs is None:
-        print("  interfaces: none (a contact analysis needs at least one)")
-    else:
-        print(f"  interfaces ({len(cm.interfaces)}), {_n(pairs.m, 'contact pair')}:")
-        for k, iface in enumerate(cm.interfaces):
-            n_all = int(np.sum(all_pairs.interface == k))
-            n = int(np.sum(pairs.interface == k))
-            left = f" ({n_all - n} left out)" if n_all != n else ""
-            print(_interface_line(iface) + f": {_n(n, 'pair')}{left}")
-            un = all_pairs.unmatched_b.get(iface.name, np.zeros(0, int))
-            if iface.body_b is not None:
-                if un.size:
-                    X = model.body(iface.body_b).mesh.nodes[un]
-                    shown = ", ".join(f"{int(i)} ({x:.4g}, {y:.4g})"
-                                      for i, (x, y) in zip(un[:8], X[:8]))
-                    more = f" and {un.size - 8} more" if un.size > 8 else ""
-                    print(f"      side B: {un.size} unmatched nodes of body "
-                          f"{iface.body_b!r} (local node (x, y)): {shown}{more}")
-                else:
-                    print("      side B: every node matched")
+    print(f"  interfaces ({len(cm.interfaces)}), {_n(pairs.m, 'contact pair')}:")
+    for k, iface in enumerate(cm.interfaces):
+        n_all = int(np.sum(all_pairs.interface == k))
+        n = int(np.sum(pairs.interface == k))
+        left = f" ({n_all - n} left out)" if n_all != n else ""
+        print(_interface_line(iface) + f": {_n(n, 'pair')}{left}")
+        un = all_pairs.unmatched_b.get(iface.name, np.zeros(0, int))
+        if iface.body_b is not None:
+            if un.size:
+                X = model.body(iface.body_b).mesh.nodes[un]
+                shown = ", ".join(f"{int(i)} ({x:.4g}, {y:.4g})"
+                                  for i, (x, y) in zip(un[:8], X[:8]))
+                more = f" and {un.size - 8} more" if un.size > 8 else ""
+                print(f"      side B: {un.size} unmatched nodes of body "
+                      f"{iface.body_b!r} (local node (x, y)): {shown}{more}")
+            else:
+                print("      side B: every node matched")
+    print(f"  load resultants ({units['force']}; moment about the origin, "
+          f"{units['force']}·{units['length']}):")
+    for name, (fx, fy, mz) in prepared.load_resultants().items():
+        label = "solved combination" if name == "combination" else f"case {name!r}"
+        print(f"    {label:<24} Fx {fx: .6g}  Fy {fy: .6g}  M {mz: .6g}")
+    print(f"  basic system factorized and contact stiffness computed "
+          f"({_n(prepared.basic.n_links, 'link')}) in {_fmt_seconds(seconds)}")
     for note in notes:
         print(f"  note: {note}")
-    if pairs is None:
-        print(f"error: {mf.source}: interfaces: the model has no contact interface; add "
-              "one ([[interfaces]])", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    print("the model is valid (not solved)")
+    for warning in prepared.warnings:
+        print(f"  warning: {warning}")
+    print("the model is valid and ready to solve (not solved)")
     return EXIT_SOLVED
 
 

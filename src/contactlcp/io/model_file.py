@@ -27,7 +27,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from contactlcp import fem
-from contactlcp.analysis import ALGORITHMS, ContactModel, ContactResult, solve
+from contactlcp.analysis import (ALGORITHMS, ContactModel, ContactResult, PreparedModel,
+                                 prepare, solve)
 from contactlcp.contact.pairs import build_pairs
 from contactlcp.errors import ModelError
 from contactlcp.io import actions, bodies
@@ -58,23 +59,34 @@ class ModelFile:
     units: dict = field(default_factory=dict)
     title: str = ""
     source: str = "<string>"
+    _prepared: PreparedModel | None = field(default=None, repr=False, compare=False)
 
     @property
     def model(self) -> fem.Model:
         return self.contact_model.model
 
+    def prepare(self) -> PreparedModel:
+        """The model assembled up to the LCP (:func:`contactlcp.analysis.prepare`), once:
+        later calls return the same object. A ``ModelError`` names the file."""
+        if self._prepared is None:
+            try:
+                self._prepared = prepare(self.contact_model)
+            except ModelError as e:
+                # the few checks that need the assembled contact problem (e.g. a contact
+                # link between two supported DOFs) come only now; say which file it was
+                raise ModelError(f"{self.source}: {e}") from None
+        return self._prepared
+
     def solve(self, **options) -> ContactResult:
         """``contactlcp.solve`` with the file's solver settings (``options`` override
-        them: ``algorithm=``, ``max_steps=``; ``progress=`` is passed on). A
-        ``ModelError`` raised while solving names the file, not the table (it comes from
-        the assembled problem)."""
+        them: ``algorithm=``, ``max_steps=``; ``progress=`` is passed on) on the
+        prepared model (:meth:`prepare`)."""
         opts = {**self.solver, **options}
+        prepared = self.prepare()
         try:
-            return solve(self.contact_model, algorithm=opts["algorithm"],
+            return solve(prepared, algorithm=opts["algorithm"],
                          max_steps=opts["max_steps"], progress=opts.get("progress"))
         except ModelError as e:
-            # the few checks that need the assembled contact problem (e.g. a contact
-            # link between two supported DOFs) come only now; say which file it was
             raise ModelError(f"{self.source}: {e}") from None
 
 
