@@ -163,8 +163,11 @@ class SaddleSolver:
         hs, gs = _absmax(Hs, 1), _absmax(Gs, 0)
         dx_row = _inv_max(np.where(hs > 0, hs, _absmax(HT, 1)))
         dx_col = _inv_max(np.where(gs > 0, gs, _absmax(GT, 0)))
-        dr_row = _inv_max(_absmax(sp.diags(dx_col) @ GT.T, 0))
-        dr_col = _inv_max(_absmax(sp.diags(dx_row) @ HT, 0))
+        # the modes a hundredth of unit size: their rows and columns touch every link of
+        # their part, and at full size partial pivoting takes them early and fills the
+        # factors (2.3e6 against 1.1e6 nonzeros at 250 pairs; 0.8e6 without the modes)
+        dr_row = 1e-2 * _inv_max(_absmax(sp.diags(dx_col) @ GT.T, 0))
+        dr_col = 1e-2 * _inv_max(_absmax(sp.diags(dx_row) @ HT, 0))
         self.row_scale = np.concatenate([du, dr_row, dx_row])
         self.col_scale = np.concatenate([du, dr_col, dx_col])
         As = sp.csc_matrix(sp.diags(self.row_scale) @ A @ sp.diags(self.col_scale))
