@@ -12,20 +12,76 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
+import sys
 from collections.abc import Iterable, Iterator, Sequence
 from contextlib import contextmanager
 
 from contactlcp.errors import ModelError
 
-__all__ = ["Table", "FileError", "passing", "describe", "suggest", "is_number", "REQUIRED"]
+__all__ = ["Table", "FileError", "passing", "describe", "suggest", "is_number", "REQUIRED",
+           "shorten", "quote", "quote_path", "listing", "is_finite", "integer_text",
+           "MAX_ENTRIES", "MAX_TABLES", "MAX_LINKING_TABLES", "MAX_COORDINATE", "ECHO_LIMIT"]
+
+#: the most characters of a user's value echoed in a message (longer ones end in "…")
+ECHO_LIMIT = 80
+#: the most entries of one array (node indices, edges, values, grid lines, names)
+MAX_ENTRIES = 1_000_000
+#: the most tables of one array of tables ([[bodies]], [[supports]], [[loads]])
+MAX_TABLES = 10_000
+#: the most [[joints]] and the most [[interfaces]] (each is tried on the whole model as
+#: it is read)
+MAX_LINKING_TABLES = 1_000
+#: the largest magnitude of a mesh coordinate or a gap [L]: squares and products of
+#: lengths must stay finite in the geometry checks and in the contact problem
+MAX_COORDINATE = 1e100
+
+_BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")   # a TOML key that needs no quotes
+#: a quoted run this long in a message passed on from the fem layer is shortened
+_PASSED_LIMIT = 200
+_LONG_QUOTED = re.compile(r"'[^'\n]{%d,}'" % (_PASSED_LIMIT + 1))
+
+
+def shorten(text: str, limit: int = ECHO_LIMIT) -> str:
+    """``text``, cut to ``limit`` characters ending in "…" when it is longer."""
+    return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
+def quote(value, limit: int = ECHO_LIMIT) -> str:
+    """``repr(value)`` for a message, at most about ``limit`` characters: a long string
+    is cut inside its quotes and its length is given (``'ccc…' (100000 characters)``)."""
+    if isinstance(value, str) and len(value) > limit:
+        r = repr(value[:limit])
+        return f"{r[:-1]}…{r[-1]} ({len(value):,} characters)"
+    return shorten(repr(value), limit)
+
+
+def quote_path(path, limit: int = 160) -> str:
+    """A path for a message, quoted; a long one keeps its end (``'…/meshes/wall.msh'``)."""
+    text = str(path)
+    if len(text) > limit:
+        text = "…" + text[-(limit - 1):]
+    return repr(text)
+
+
+def listing(names: Iterable[str], most: int = 20) -> str:
+    """``a, b, c`` for a message: each name shortened, at most ``most`` of them."""
+    names = [shorten(str(n), 40) for n in names]
+    if len(names) <= most:
+        return ", ".join(names)
+    return ", ".join(names[:most]) + f", … ({len(names)} in all)"
 
 
 class FileError(ModelError):
     """Bad input in a model file: a :class:`ModelError` that knows the ``file`` and the
-    table ``path`` (``bodies[1].mesh``) it is about."""
+    table ``path`` (``bodies[1].mesh``) it is about. A quoted value of more than 200
+    characters in the message (e.g. a long name repeated by the fem layer) is shortened
+    to :data:`ECHO_LIMIT`, and the message to 1600 characters."""
 
     def __init__(self, file: str, path: str, message: str):
-        super().__init__(f"{file}: {path}: {message}")
+        message = _LONG_QUOTED.sub(lambda m: m[0][:ECHO_LIMIT] + "…'", message)
+        message = shorten(message, 20 * ECHO_LIMIT)
+        super().__init__(f"{file}: {shorten(path, 4 * ECHO_LIMIT)}: {message}")
         self.file, self.path = file, path
 
 
@@ -43,28 +99,68 @@ def describe(value) -> str:
     if isinstance(value, bool):
         return f"the boolean {str(value).lower()}"
     if isinstance(value, str):
-        return f"the string {value!r}"
+        return f"the string {quote(value)}"
     if isinstance(value, int):
-        return f"the integer {value}"
+        return f"the integer {integer_text(value)}"
     if isinstance(value, float):
         return f"the number {value!r}"
     if isinstance(value, list):
-        text = repr(value)
-        return f"the array {text if len(text) <= 60 else text[:57] + '...'}"
+        text = shorten(_array_text(value), 60)
+        return f"the array {text}" + (f" ({len(value):,} entries)" if len(value) > 10 else "")
     if isinstance(value, dict):
-        keys = ", ".join(value) or "no keys"
+        keys = listing(value, 10) or "no keys"
         return f"a table (with {keys})"
-    return f"{type(value).__name__} {value!r:.60}"
+    return f"{type(value).__name__} {quote(value, 60)}"
+
+
+def integer_text(value: int) -> str:
+    """An integer for a message: in full up to 30 digits, else its first digits and its
+    length (``100000… (401 digits)``: a float could not even hold it)."""
+    if abs(value) < 10 ** 30:
+        return str(value)
+    return f"{'-' if value < 0 else ''}{str(abs(value))[:6]}… ({len(str(abs(value)))} digits)"
+
+
+def _array_text(value: list) -> str:
+    """The start of an array as TOML-ish text, without formatting all of a huge one."""
+    head = value[:20]
+    text = repr(head)
+    return text if len(head) == len(value) else text[:-1] + ", ...]"
 
 
 def suggest(word: str, known: Iterable[str]) -> str:
     """``" (did you mean 'x'?)"`` for the closest known word, or ``""``."""
-    close = difflib.get_close_matches(word, list(known), n=1, cutoff=0.6)
-    return f" (did you mean {close[0]!r}?)" if close else ""
+    if not isinstance(word, str) or len(word) > 200:
+        return ""
+    close = difflib.get_close_matches(word, [k for k in known if len(k) <= 200], n=1,
+                                      cutoff=0.6)
+    return f" (did you mean {quote(close[0])}?)" if close else ""
 
 
 def is_number(value) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def is_finite(value) -> bool:
+    """A number (not a boolean) that is finite as a float (an integer too large for a
+    float, such as 10**400, is not)."""
+    if not is_number(value):
+        return False
+    if isinstance(value, int):
+        return abs(value) <= sys.float_info.max
+    return math.isfinite(value)
+
+
+def _first_not_finite(value) -> str:
+    """``" (entry 3 is nan)"`` for the first number of an array that is not finite."""
+    if isinstance(value, list):
+        for i, v in enumerate(value):
+            if is_number(v) and not is_finite(v):
+                what = repr(v) if isinstance(v, float) else "too large"
+                return f" (entry {i} is {what}; give finite numbers)"
+    elif is_number(value) and not is_finite(value):
+        return "; give a finite number"
+    return ""
 
 
 class Table:
@@ -82,6 +178,7 @@ class Table:
             return self.path or "(top level)"
         if isinstance(key, int):
             return f"{self.path}[{key}]"
+        key = shorten(key, 40) if _BARE_KEY.match(key) else quote(key, 40).replace("'", '"')
         return f"{self.path}.{key}" if self.path else key
 
     def error(self, key: str | int | None, message: str) -> FileError:
@@ -95,18 +192,23 @@ class Table:
         """Reject keys not in ``keys`` (``what`` names the table kind, e.g. 'a body')."""
         for key in self.data:
             if key not in keys:
-                raise self.error(key, f"unknown key {key!r} in {what}{suggest(key, keys)}; "
-                                      f"known keys: {', '.join(keys)}")
+                raise self.error(key, f"unknown key {quote(key)} in {what}"
+                                      f"{suggest(key, keys)}; known keys: {', '.join(keys)}")
 
     def has(self, key: str) -> bool:
         return key in self.data
 
-    def raw(self, key: str, default=REQUIRED, expected: str = ""):
+    def raw(self, key: str, default=REQUIRED, expected: str = "", most: int = MAX_ENTRIES):
+        """The value as parsed; an array of more than ``most`` entries is an error."""
         if key not in self.data:
             if default is REQUIRED:
                 raise self.error(key, f"missing required field; expected {expected}")
             return default
-        return self.data[key]
+        value = self.data[key]
+        if isinstance(value, list) and len(value) > most:
+            raise self.error(key, f"the array has {len(value):,} entries; at most {most:,} "
+                                  "are allowed here")
+        return value
 
     def _wrong(self, key: str, value, expected: str) -> FileError:
         return self.error(key, f"expected {expected}, got {describe(value)}")
@@ -120,7 +222,7 @@ class Table:
         if not isinstance(value, str):
             raise self._wrong(key, value, expected)
         if choices is not None and value not in choices:
-            raise self.error(key, f"unknown {key} {value!r}{suggest(value, choices)}; "
+            raise self.error(key, f"unknown {key} {quote(value)}{suggest(value, choices)}; "
                                   f"expected one of {', '.join(choices)}")
         return value
 
@@ -128,18 +230,20 @@ class Table:
         value = self.raw(key, default, expected)
         if value is default and default is not REQUIRED:
             return value
-        if not is_number(value) or not math.isfinite(value):
+        if not is_finite(value):
             raise self._wrong(key, value, expected)
         return float(value)
 
     def integer(self, key: str, default=REQUIRED, expected: str = "an integer",
-                minimum: int | None = None):
+                minimum: int | None = None, maximum: int | None = None):
         value = self.raw(key, default, expected)
         if value is default and default is not REQUIRED:
             return value
         if not isinstance(value, int) or isinstance(value, bool) \
                 or (minimum is not None and value < minimum):
             raise self._wrong(key, value, expected)
+        if maximum is not None and value > maximum:
+            raise self.error(key, f"{describe(value)} is too large: at most {maximum:,}")
         return value
 
     def numbers(self, key: str, length: int | None = None, default=REQUIRED,
@@ -150,9 +254,11 @@ class Table:
             return value
         ok = (isinstance(value, list) and all(is_number(v) for v in value)
               and (length is None or len(value) == length)
-              and all(math.isfinite(v) or (allow_inf and math.isinf(v)) for v in value))
+              and all(is_finite(v) or (allow_inf and isinstance(v, float) and math.isinf(v))
+                      for v in value))
         if not ok:
-            raise self._wrong(key, value, expected)
+            raise self.error(key, f"expected {expected}, got {describe(value)}"
+                             + ("" if allow_inf else _first_not_finite(value)))
         return [float(v) for v in value]
 
     def integers(self, key: str, length: int | None = None, default=REQUIRED,
@@ -175,7 +281,7 @@ class Table:
             return value
         ok = (isinstance(value, list) and (length is None or len(value) == length)
               and all(isinstance(p, list) and len(p) == 2
-                      and all(is_number(c) and math.isfinite(c) for c in p) for p in value))
+                      and all(is_finite(c) for c in p) for p in value))
         if not ok:
             raise self._wrong(key, value, expected)
         return [(float(p[0]), float(p[1])) for p in value]
@@ -186,11 +292,12 @@ class Table:
         value = self.raw(key, default, expected)
         if value is default:
             return value
-        if is_number(value):
+        if is_finite(value):
             return float(value)
-        if isinstance(value, list) and all(is_number(v) for v in value):
+        if isinstance(value, list) and all(is_finite(v) for v in value):
             return [float(v) for v in value]
-        raise self.error(key, f"expected {expected}, got {describe(value)}")
+        raise self.error(key, f"expected {expected}, got {describe(value)}"
+                         + _first_not_finite(value))
 
     def table(self, key: str, default=REQUIRED, expected: str = "a table") -> "Table | None":
         value = self.raw(key, default, expected)
@@ -200,9 +307,9 @@ class Table:
             raise self._wrong(key, value, expected)
         return self.child(key, value)
 
-    def tables(self, key: str, expected: str) -> list["Table"]:
-        """An array of tables (``[[key]]``); absent means none."""
-        value = self.raw(key, [], expected)
+    def tables(self, key: str, expected: str, most: int = MAX_TABLES) -> list["Table"]:
+        """An array of tables (``[[key]]``) of at most ``most``; absent means none."""
+        value = self.raw(key, [], expected, most=most)
         if not isinstance(value, list) or not all(isinstance(v, dict) for v in value):
             raise self._wrong(key, value, expected)
         return [Table(v, f"{self.at(key)}[{i}]", self.file) for i, v in enumerate(value)]
