@@ -6,7 +6,8 @@ from __future__ import annotations
 
 from contactlcp import fem
 from contactlcp.io import selections
-from contactlcp.io.fields import Table, describe, is_number, passing, suggest
+from contactlcp.io.fields import (Table, describe, is_finite, is_number, listing, passing,
+                                  quote, suggest)
 
 __all__ = ["support", "load", "LOAD_KEYS"]
 
@@ -24,6 +25,11 @@ def support(t: Table, model: fem.Model, dofmap) -> fem.Support:
     body = selections.body(t, "body", model)
     nodes = selections.nodes(t, "nodes", body)
     dofs = t.string("dofs", "uv", "the fixed components, a string of u, v, t (rotation)")
+    letters = dofs.replace("θ", "t")
+    twice = sorted({c for c in letters if letters.count(c) > 1})
+    if twice:
+        raise t.error("dofs", f"{quote(dofs)} names {twice[0]!r} twice; give each component "
+                              "once, e.g. \"uv\"")
     value = t.number_or_numbers("value", 0.0, "a prescribed displacement [length] (or "
                                 "rotation [rad]): a number or one per component")
     support = fem.Support(body.name, nodes, dofs, value)
@@ -35,16 +41,28 @@ def support(t: Table, model: fem.Model, dofmap) -> fem.Support:
 def _intensity(t: Table, key: str):
     """A distributed intensity: a number, ``[start, end]`` or ``[[start, end], …]``."""
     value = t.raw(key, 0.0)
-    if is_number(value):
+    if is_finite(value):
         return float(value)
     if isinstance(value, list):
-        if len(value) == 2 and all(is_number(v) for v in value):
+        if len(value) == 2 and all(is_finite(v) for v in value):
             return [float(v) for v in value]
-        if all(isinstance(p, list) and len(p) == 2 and all(is_number(v) for v in p)
+        if all(isinstance(p, list) and len(p) == 2 and all(is_finite(v) for v in p)
                for p in value):
             return [[float(v) for v in p] for p in value]
     raise t.error(key, "expected a number, [start, end] or one [start, end] per edge or "
-                       f"element, got {describe(value)}")
+                       f"element, got {describe(value)}{_not_finite(value)}")
+
+
+def _not_finite(value) -> str:
+    """`` (inf is not a finite number)`` for the first such number in a value (nested
+    two deep at most), or ``""``."""
+    flat = [value] if not isinstance(value, list) else [
+        v for p in value for v in (p if isinstance(p, list) else [p])]
+    for v in flat:
+        if is_number(v) and not is_finite(v):
+            return (f" ({v!r} is not a finite number)" if isinstance(v, float)
+                    else " (an integer too large for a number)")
+    return ""
 
 
 def load(t: Table, model: fem.Model, dofmap):
@@ -56,6 +74,9 @@ def load(t: Table, model: fem.Model, dofmap):
                     choices=tuple(LOAD_KEYS))
     t.allow(("type", "case") + LOAD_KEYS[kind], f"a {kind} load")
     case = t.string("case", "default", "a load-case name (text)")
+    if not case.strip():
+        raise t.error("case", "a load-case name must not be empty or blank; leave case out "
+                              "for the case \"default\"")
     if kind == "gravity":
         g = t.numbers("g", 2, [0.0, -9.81], "the acceleration [gx, gy] [length/time²]")
         names = t.raw("bodies", None)
@@ -63,11 +84,21 @@ def load(t: Table, model: fem.Model, dofmap):
             if not (isinstance(names, list) and all(isinstance(n, str) for n in names)):
                 raise t.error("bodies", f"expected an array of body names, got "
                                         f"{describe(names)}")
+            if not names:
+                raise t.error("bodies", "the array is empty: no body would get its weight; "
+                                        "name at least one body, or leave bodies out for "
+                                        "every body")
             known = [b.name for b in model.bodies]
-            for n in names:
-                if n not in known:
-                    raise t.error("bodies", f"unknown body {n!r}{suggest(n, known)}; "
-                                            f"known: {', '.join(known)}")
+            seen = {}
+            for i, n in enumerate(names):
+                if n not in seen and n not in known:
+                    raise t.error("bodies", f"unknown body {quote(n)}{suggest(n, known)}; "
+                                            f"known: {listing(known)}")
+                if n in seen:
+                    raise t.error("bodies", f"body {quote(n)} is listed twice (entries "
+                                            f"{seen[n]} and {i}): its weight would be applied "
+                                            "twice; list every body once")
+                seen[n] = i
         load = fem.Gravity(tuple(g), names)
     else:
         body = selections.body(t, "body", model)
