@@ -8,12 +8,17 @@ group. Elements are turned counter-clockwise where the file has them clockwise.
 
 from __future__ import annotations
 
+import contextlib
+import io
+import stat
+import warnings
 from pathlib import Path
 
 import numpy as np
 
 from contactlcp.errors import ModelError
 from contactlcp.fem import Mesh
+from contactlcp.io.fields import listing, quote, quote_path, shorten
 
 __all__ = ["read_mesh", "physical_names"]
 
@@ -21,16 +26,43 @@ _SURFACE_CELLS = {"triangle": 3, "quad": 4}
 
 
 def _read(path: Path):
+    """The meshio mesh of a Gmsh file; every failure is a ModelError naming the file.
+
+    meshio's ``meshio.read`` prints and calls ``sys.exit(1)`` on a file it cannot read
+    (which would end a notebook), so the Gmsh reader is called directly, and anything it
+    raises, ``SystemExit`` included, becomes a ModelError."""
     try:
         import meshio
+        import meshio.gmsh
     except ImportError:  # pragma: no cover - meshio is a dependency
         raise ModelError("reading mesh files needs the meshio package") from None
-    if not path.is_file():
-        raise ModelError(f"mesh file {str(path)!r} does not exist")
+    shown = quote_path(path)
     try:
-        return meshio.read(str(path), file_format="gmsh")  # not tried as ansys first (it prints)
-    except Exception as exc:  # meshio raises several kinds for a bad file
-        raise ModelError(f"mesh file {str(path)!r} could not be read: {exc}") from None
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        raise ModelError(f"mesh file {shown} does not exist") from None
+    except (OSError, ValueError) as exc:  # a name too long, a NUL byte, no permission
+        raise ModelError(f"mesh file {shown} cannot be opened: "
+                         f"{getattr(exc, 'strerror', None) or exc}") from None
+    if stat.S_ISDIR(mode):
+        raise ModelError(f"mesh file {shown} is a directory; give the path of a .msh file")
+    if not stat.S_ISREG(mode):
+        raise ModelError(f"mesh file {shown} is not a regular file (a device, a pipe or a "
+                         "socket); give the path of a .msh file")
+    said = io.StringIO()          # meshio prints its warnings to stderr: keep them
+    try:
+        with contextlib.redirect_stderr(said):
+            mesh = meshio.gmsh.read(str(path))
+    except (Exception, SystemExit) as exc:  # meshio raises many kinds for a bad file
+        why = str(exc).strip() or type(exc).__name__
+        notes = " ".join(said.getvalue().split())
+        raise ModelError(f"mesh file {shown} could not be read as a Gmsh .msh file: "
+                         f"{shorten(why, 200)}" + (f" (meshio: {shorten(notes, 200)})"
+                                                   if notes else "")) from None
+    for line in said.getvalue().splitlines():
+        if line.strip():
+            warnings.warn(f"mesh file {shown}: meshio: {line.strip()}", stacklevel=2)
+    return mesh
 
 
 def physical_names(path) -> dict[str, tuple[int, int]]:
@@ -44,41 +76,67 @@ def read_mesh(path, surface: str | None = None) -> Mesh:
     when None and the file has at most one physical surface)."""
     path = Path(path)
     m = _read(path)
+    try:
+        return _mesh(m, path, surface)
+    except ModelError:
+        raise
+    except (Exception, SystemExit) as exc:  # data meshio read but that does not fit
+        raise ModelError(f"mesh file {quote_path(path.name)}: its data is inconsistent "
+                         f"({type(exc).__name__}: {shorten(str(exc), 200)}); write it "
+                         "again with Gmsh") from None
+
+
+def _mesh(m, path: Path, surface: str | None) -> Mesh:
     names = {name: (int(v[0]), int(v[1])) for name, v in m.field_data.items()}
     surfaces = {n: tag for n, (tag, dim) in names.items() if dim == 2}
     physical = m.cell_data.get("gmsh:physical")
     if surface is not None and surface not in surfaces:
-        raise ModelError(f"mesh file {path.name!r}: no physical surface {surface!r}; "
-                         f"physical surfaces: {', '.join(sorted(surfaces)) or 'none'}")
+        raise ModelError(f"mesh file {quote_path(path.name)}: no physical surface "
+                         f"{quote(surface)}; physical surfaces: "
+                         f"{listing(sorted(surfaces)) or 'none'}")
     if surface is None and len(surfaces) > 1:
-        raise ModelError(f"mesh file {path.name!r} has several physical surfaces "
-                         f"({', '.join(sorted(surfaces))}); say which one is this body")
+        raise ModelError(f"mesh file {quote_path(path.name)} has several physical surfaces "
+                         f"({listing(sorted(surfaces))}); say which one is this body")
     tag = surfaces.get(surface) if surface is not None else None
     if tag is not None and physical is None:
-        raise ModelError(f"mesh file {path.name!r} has no physical tags on its cells")
+        raise ModelError(f"mesh file {quote_path(path.name)} has no physical tags on its "
+                         "cells")
     points = np.asarray(m.points, dtype=float)
+    if points.ndim != 2 or len(points) == 0 or points.shape[1] < 2:
+        raise ModelError(f"mesh file {quote_path(path.name)} has no nodes")
+    if not np.all(np.isfinite(points)):
+        raise ModelError(f"mesh file {quote_path(path.name)}: node coordinates that are not "
+                         "finite numbers (nan or inf)")
     if points.shape[1] > 2 and np.abs(points[:, 2:]).max(initial=0.0) > 0.0:
-        raise ModelError(f"mesh file {path.name!r}: the nodes are not in the plane z = 0; "
-                         "ContactLCP is plane (2D)")
+        raise ModelError(f"mesh file {quote_path(path.name)}: the nodes are not in the "
+                         "plane z = 0; ContactLCP is plane (2D)")
     blocks = []
     for k, block in enumerate(m.cells):
         if block.type not in _SURFACE_CELLS:
             if block.type in ("line", "vertex"):
                 continue
-            raise ModelError(f"mesh file {path.name!r}: cells of type {block.type!r} are not "
-                             "supported; use linear triangles or quadrilaterals")
+            raise ModelError(f"mesh file {quote_path(path.name)}: cells of type "
+                             f"{block.type!r} are not supported; use linear triangles "
+                             "or quadrilaterals")
         keep = np.ones(len(block.data), bool) if tag is None else physical[k] == tag
         if keep.any():
             blocks.append((block.type, np.asarray(block.data)[keep]))
     kinds = {t for t, _ in blocks}
     if not blocks:
-        what = f"physical surface {surface!r}" if surface else "the file"
-        raise ModelError(f"mesh file {path.name!r}: {what} has no triangles or quadrilaterals")
+        what = f"physical surface {quote(surface)}" if surface else "the file"
+        raise ModelError(f"mesh file {quote_path(path.name)}: {what} has no triangles or "
+                         "quadrilaterals")
     if len(kinds) > 1:
-        raise ModelError(f"mesh file {path.name!r}: {surface or 'the surface'} mixes "
+        raise ModelError(f"mesh file {quote_path(path.name)}: "
+                         f"{quote(surface) if surface else 'the surface'} mixes "
                          "triangles and quadrilaterals; one body takes one element kind "
                          "(recombine all of it in Gmsh, or none)")
     cells = np.concatenate([c for _, c in blocks])
+    if cells.min() < 0 or cells.max() >= len(points):
+        v = int(cells.min()) if cells.min() < 0 else int(cells.max())
+        raise ModelError(f"mesh file {quote_path(path.name)}: a cell refers to node index "
+                         f"{v}, "
+                         f"but the file has nodes 0 … {len(points) - 1}")
     used = np.unique(cells)
     local = np.full(len(points), -1)
     local[used] = np.arange(used.size)
