@@ -14,7 +14,18 @@ import numpy as np
 
 from contactlcp.errors import ModelError
 
-__all__ = ["Mesh", "rectangle", "line"]
+__all__ = ["Mesh", "rectangle", "line", "MAX_NODES"]
+
+#: the most nodes a structured generator makes (a larger count is a typo, and would fill
+#: the memory before anything could be solved)
+MAX_NODES = 10_000_000
+
+
+def _count_limit(what: str, nodes: int) -> None:
+    if nodes > MAX_NODES:
+        shown = f"{nodes:,}" if nodes < 10 ** 30 else f"about 10^{len(str(nodes)) - 1}"
+        raise ModelError(f"{what} would make {shown} nodes; a generated mesh has at most "
+                         f"{MAX_NODES:,} nodes")
 
 
 @dataclass
@@ -116,6 +127,7 @@ def rectangle(x0: float, x1: float, y0: float, y1: float, nx: int, ny: int,
     nx, ny = int(nx), int(ny)
     if nx < 1 or ny < 1:
         raise ModelError(f"rectangle needs nx >= 1 and ny >= 1, got nx={nx}, ny={ny}")
+    _count_limit(f"rectangle: nx={nx}, ny={ny}", (nx + 1) * (ny + 1))
     xs = np.linspace(x0, x1, nx + 1)
     ys = np.linspace(y0, y1, ny + 1)
     X, Y = np.meshgrid(xs, ys)
@@ -156,6 +168,7 @@ def line(p0, p1, n: int) -> Mesh:
     n = int(n)
     if n < 1:
         raise ModelError(f"line needs n >= 1, got {n}")
+    _count_limit(f"line: n={n}", n + 1)
     s = np.linspace(0.0, 1.0, n + 1)[:, None]
     nodes = (1 - s) * np.asarray(p0, float) + s * np.asarray(p1, float)
     elements = np.column_stack([np.arange(n), np.arange(1, n + 1)])

@@ -7,9 +7,11 @@ from pathlib import Path
 
 from contactlcp import fem
 from contactlcp.fem.checks import check_geometry
+from contactlcp.fem.mesh import MAX_NODES
 from contactlcp.fem.model import CONTINUUM_ELEMENTS, FRAME_ELEMENTS
 from contactlcp.io import selections
-from contactlcp.io.fields import Table, describe, passing, suggest
+from contactlcp.io.fields import (MAX_COORDINATE, Table, describe, integer_text, listing,
+                                  passing, quote, suggest)
 from contactlcp.io.gmsh import read_mesh
 from contactlcp.io.shapes import grid, quadrilateral
 
@@ -29,6 +31,8 @@ def materials(top: Table) -> dict[str, fem.Material]:
         if not isinstance(value, dict):
             raise t.error(name, "expected a material table [materials.<name>] with E, nu "
                                 f"and density, got {describe(value)}")
+        if not name.strip():
+            raise t.error(name, "a material needs a name that is not empty or blank")
         m = t.child(name, value)
         m.allow(("E", "nu", "density"), "a material")
         out[name] = fem.Material(
@@ -46,12 +50,12 @@ def body(t: Table, known: dict[str, fem.Material], model: fem.Model) -> fem.Body
     if not name:
         raise t.error("name", "a body needs a non-empty name")
     if any(b.name == name for b in model.bodies):
-        raise t.error("name", f"a body named {name!r} is defined twice; give every body a "
-                              "unique name")
+        raise t.error("name", f"a body named {quote(name)} is defined twice; give every body "
+                              "a unique name")
     mat = t.string("material", expected="the name of a material of [materials]")
     if mat not in known:
-        names = ", ".join(known) or "none (add a [materials.<name>] table)"
-        raise t.error("material", f"unknown material {mat!r}{suggest(mat, known)}; "
+        names = listing(known) or "none (add a [materials.<name>] table)"
+        raise t.error("material", f"unknown material {quote(mat)}{suggest(mat, known)}; "
                                   f"known: {names}")
     element = t.string("element", None, "an element kind", choices=ELEMENTS)
     mt = t.table("mesh", expected="a mesh, e.g. { rectangle = { x = [0.0, 2.0], "
@@ -71,6 +75,9 @@ def body(t: Table, known: dict[str, fem.Material], model: fem.Model) -> fem.Body
                                                     "relative to the model file"))
             surface = ft.string("surface", None, "the name of a physical surface of the file")
             key = "path"
+        if not str(ft.raw(key)).strip():
+            raise ft.error(key, "the path is empty; give the path of a Gmsh .msh file, "
+                                "relative to the model file")
         if not where.is_absolute():
             where = Path(t.file).parent / where
         with passing(ft, key):
@@ -122,12 +129,46 @@ def body(t: Table, known: dict[str, fem.Material], model: fem.Model) -> fem.Body
     return made
 
 
+def _coordinates(t: Table, key: str, values) -> None:
+    for v in values:
+        if abs(v) > MAX_COORDINATE:
+            raise t.error(key, f"the coordinate {v:g} is too large: a mesh coordinate has a "
+                               f"magnitude of at most {MAX_COORDINATE:g}")
+
+
 def _interval(t: Table, key: str) -> list[float]:
     lo, hi = t.numbers(key, 2, expected=f"[{key}min, {key}max]")
+    _coordinates(t, key, (lo, hi))
     if not lo < hi:
         raise t.error(key, f"[{lo:g}, {hi:g}]: expected [{key}min, {key}max] with "
                            f"{key}min < {key}max")
     return [lo, hi]
+
+
+def _nodes_limit(g: Table, key: str, what: str, nodes: int) -> None:
+    """A generated mesh has at most MAX_NODES nodes (a typo such as n = [40000, 4000]
+    would otherwise fill the memory)."""
+    if nodes > MAX_NODES:
+        shown = f"{nodes:,}" if nodes < 10 ** 30 else integer_text(nodes)
+        raise g.error(key, f"{what} would make {shown} nodes; a generated mesh has at most "
+                           f"{MAX_NODES:,} nodes")
+
+
+def _cells(counts) -> str:
+    return "[" + ", ".join(integer_text(c) for c in counts) + "]"
+
+
+def _grid_lines(g: Table, key: str) -> list[float]:
+    v = g.numbers(key, None, expected=f"the {key} coordinates of the grid lines, at least "
+                                      "two, strictly increasing")
+    if len(v) < 2:
+        raise g.error(key, f"expected at least two grid lines, got {len(v)}")
+    _coordinates(g, key, v)
+    for i in range(1, len(v)):
+        if not v[i] > v[i - 1]:
+            raise g.error(key, f"the grid lines must be strictly increasing; entry {i} "
+                               f"({v[i]:g}) follows {v[i - 1]:g}")
+    return v
 
 
 def _mesh(mt: Table, kind: str, element: str) -> fem.Mesh:
@@ -138,27 +179,33 @@ def _mesh(mt: Table, kind: str, element: str) -> fem.Mesh:
         g.allow(("x", "y", "n"), "a rectangle mesh")
         (x0, x1), (y0, y1) = _interval(g, "x"), _interval(g, "y")
         nx, ny = g.integers("n", 2, expected=counts.replace("n1, n2", "nx, ny"), minimum=1)
+        _nodes_limit(g, "n", f"{_cells([nx, ny])} cells", (nx + 1) * (ny + 1))
         with passing(g):
             return fem.rectangle(x0, x1, y0, y1, nx, ny, element=cells)
     if kind == "quadrilateral":
         g.allow(("corners", "n"), "a quadrilateral mesh")
         corners = g.points("corners", 4, expected="four corners [[x, y], …] in "
                                                   "counter-clockwise order")
+        _coordinates(g, "corners", [c for p in corners for c in p])
         n1, n2 = g.integers("n", 2, expected=counts, minimum=1)
+        _nodes_limit(g, "n", f"{_cells([n1, n2])} cells", (n1 + 1) * (n2 + 1))
         with passing(g, "corners"):
             return quadrilateral(corners, n1, n2, element=cells)
     if kind == "grid":
         g.allow(("x", "y"), "a grid mesh")
-        xs = g.numbers("x", None, expected="the x coordinates of the grid lines, increasing")
-        ys = g.numbers("y", None, expected="the y coordinates of the grid lines, increasing")
+        xs, ys = _grid_lines(g, "x"), _grid_lines(g, "y")
+        _nodes_limit(g, "y", f"{len(xs):,} × {len(ys):,} grid lines", len(xs) * len(ys))
         with passing(g):
             return grid(xs, ys, element=cells)
     g.allow(("from", "to", "n"), "a line mesh")
     p0 = g.numbers("from", 2, expected="a point [x, y]")
+    _coordinates(g, "from", p0)
     p1 = g.numbers("to", 2, expected="a point [x, y]")
+    _coordinates(g, "to", p1)
     if p0 == p1:
         raise g.error("to", f"the line ends where it starts ({p0}); give two distinct points")
     n = g.integer("n", expected="the number of elements, an integer >= 1", minimum=1)
+    _nodes_limit(g, "n", f"{_cells([n])} elements", n + 1)
     with passing(g):
         return fem.line(p0, p1, n)
 
@@ -168,7 +215,8 @@ def joint(t: Table, model: fem.Model) -> fem.Joint:
     a, nodes_a = selections.side(t, "a", model, nodes_required=False)
     b, nodes_b = selections.side(t, "b", model, nodes_required=False)
     if a is b:
-        raise t.error("b", f"a joint joins two different bodies; both sides are {a.name!r}")
+        raise t.error("b", f"a joint joins two different bodies; both sides are "
+                           f"{quote(a.name)}")
     tol = t.number("tol", None, "a distance > 0 [length]")
     if tol is not None and tol <= 0:
         raise t.error("tol", f"expected a distance > 0 [length], got {tol:g}")
