@@ -21,6 +21,7 @@ and contact layers, which are passed through with that prefix.
 
 from __future__ import annotations
 
+import errno
 import re
 import tomllib
 from dataclasses import dataclass, field
@@ -32,12 +33,14 @@ from contactlcp.contact.pairs import build_pairs
 from contactlcp.errors import ModelError
 from contactlcp.io import actions, bodies
 from contactlcp.io.interfaces import interface
-from contactlcp.io.fields import Table, passing, suggest
+from contactlcp.io.fields import MAX_LINKING_TABLES, Table, listing, passing, quote, suggest
 
 __all__ = ["ModelFile", "load_model", "loads"]
 
 TOP_KEYS = ("title", "units", "solver", "materials", "bodies", "joints", "supports",
             "loads", "interfaces", "cases")
+#: the largest model file read [bytes]
+MAX_FILE_BYTES = 100_000_000
 UNIT_KEYS = ("force", "length", "stress", "mass", "time", "density", "acceleration",
              "angle", "note")
 
@@ -83,9 +86,17 @@ def load_model(path) -> ModelFile:
     :class:`~contactlcp.errors.ModelError` naming the file, the table and the field."""
     name = str(path)
     try:
-        raw = Path(path).read_bytes()
-    except OSError as e:
-        raise ModelError(f"{name}: cannot read the model file: {e.strerror or e}") from None
+        if Path(path).is_dir():
+            raise IsADirectoryError(errno.EISDIR, "it is a directory; give the path of a "
+                                                  ".toml file")
+        with open(path, "rb") as fh:      # a device or a pipe is read too, up to the limit
+            raw = fh.read(MAX_FILE_BYTES + 1)
+    except (OSError, ValueError) as e:  # ValueError: a NUL byte in the path
+        why = getattr(e, "strerror", None) or str(e)
+        raise ModelError(f"{name}: cannot read the model file: {why}") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise ModelError(f"{name}: the model file is larger than {MAX_FILE_BYTES // 10**6} MB; "
+                         "give large meshes as .msh files (mesh = { file = … })")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
@@ -98,6 +109,9 @@ def loads(text: str, name: str = "<string>") -> ModelFile:
     """Read a model from TOML text; ``name`` stands for the file in messages."""
     try:
         data = tomllib.loads(text)
+    except RecursionError:
+        raise ModelError(f"{name}: TOML syntax error: arrays or inline tables nested too "
+                         "deeply to be read") from None
     except tomllib.TOMLDecodeError as e:
         # tomllib ends its message with "(at line L, column C)"; put the place first
         msg = str(e)
@@ -125,7 +139,7 @@ def build(data: dict, file: str) -> ModelFile:
                                   "with name, material and mesh)")
     for t in body_tables:
         model.add(bodies.body(t, materials, model))
-    for t in top.tables("joints", "an array of joint tables [[joints]]"):
+    for t in top.tables("joints", "an array of joint tables [[joints]]", MAX_LINKING_TABLES):
         model.joints.append(bodies.joint(t, model))
     with passing(top, "joints"):
         dofmap = fem.number_dofs(model)
@@ -139,7 +153,8 @@ def build(data: dict, file: str) -> ModelFile:
         model.add_load(load, case)
 
     interfaces = []
-    for t in top.tables("interfaces", "an array of interface tables [[interfaces]]"):
+    for t in top.tables("interfaces", "an array of interface tables [[interfaces]]",
+                        MAX_LINKING_TABLES):
         interfaces.append(interface(t, model, dofmap, interfaces))
     if interfaces:
         with passing(top, "interfaces"):
@@ -184,7 +199,7 @@ def _cases(top: Table, model: fem.Model):
     out = {}
     for name in t.data:
         if name not in model.load_cases:
-            raise t.error(name, f"no load case {name!r}{suggest(name, known)}; the [[loads]] "
-                                f"define: {', '.join(known) or 'none'}")
+            raise t.error(name, f"no load case {quote(name)}{suggest(name, known)}; the "
+                                f"[[loads]] define: {listing(known) or 'none'}")
         out[name] = t.number(name, expected="a load factor (a number)")
     return out
