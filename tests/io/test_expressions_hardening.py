@@ -173,3 +173,10 @@ def test_a_good_gap_expression_still_sets_the_gaps():
     x = res.pairs.coords[:, 0]
     assert res.pairs.g0 == pytest.approx(np.where(x < 1, 1e-3, 0) + np.maximum(x - 1.5, 0)
                                          * 1e-2, abs=1e-15)
+
+
+def test_an_expression_error_is_bad_input():
+    """An ExpressionError that escapes a caller (a script's Interface(gap=f)) is still a
+    ModelError: the command line reports it as bad input, not as an internal error."""
+    assert issubclass(ExpressionError, ModelError)
+    assert issubclass(ExpressionError, ValueError)

@@ -22,6 +22,7 @@ import operator
 
 import numpy as np
 
+from contactlcp.errors import ModelError
 from contactlcp.io.fields import quote
 
 __all__ = ["compile_expression", "FUNCTIONS", "ARITY", "ExpressionError", "MAX_LENGTH",
@@ -54,9 +55,10 @@ _COMPARE = {ast.Lt: np.less, ast.LtE: np.less_equal, ast.Gt: np.greater,
 _UNARY = {ast.USub: operator.neg, ast.UAdd: operator.pos}
 
 
-class ExpressionError(ValueError):
+class ExpressionError(ModelError):
     """An expression that is not of the allowed form, or that cannot be evaluated to
-    finite numbers; the message says what is wrong."""
+    finite numbers; the message says what is wrong. A :class:`ModelError` (bad input),
+    so that one escaping a caller is still reported as bad input."""
 
 
 def _children(node: ast.AST) -> list[ast.AST]:
