@@ -131,8 +131,9 @@ def _with_mesh_file(tmp_path, content: bytes | None, name: str = "upper.msh"):
 
 
 @pytest.mark.parametrize("content, words", [
-    (b"", "could not be read as a Gmsh .msh file"),
-    (b"hello world\nthis is not a mesh\n", "could not be read as a Gmsh .msh file"),
+    (b"", "could not be read as a Gmsh .msh file: the file is empty"),
+    (b"hello world\nthis is not a mesh\n", "could not be read as a Gmsh .msh file: it does "
+                                          "not begin with $MeshFormat"),
     (bytes(range(256)) * 10, "could not be read as a Gmsh .msh file"),
     (b"$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n",
      "could not be read as a Gmsh .msh file: "),

@@ -54,7 +54,7 @@ def _read(path: Path):
         with contextlib.redirect_stderr(said):
             mesh = meshio.gmsh.read(str(path))
     except (Exception, SystemExit) as exc:  # meshio raises many kinds for a bad file
-        why = str(exc).strip() or type(exc).__name__
+        why = str(exc).strip() or _why_not_gmsh(path) or type(exc).__name__
         notes = " ".join(said.getvalue().split())
         raise ModelError(f"mesh file {shown} could not be read as a Gmsh .msh file: "
                          f"{shorten(why, 200)}" + (f" (meshio: {shorten(notes, 200)})"
@@ -63,6 +63,20 @@ def _read(path: Path):
         if line.strip():
             warnings.warn(f"mesh file {shown}: meshio: {line.strip()}", stacklevel=2)
     return mesh
+
+
+def _why_not_gmsh(path: Path) -> str:
+    """What is wrong with a file meshio refused without a reason, or ``""``."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(64).lstrip()
+    except OSError:
+        return ""
+    if not head:
+        return "the file is empty"
+    if not (head.startswith(b"$MeshFormat") or head.startswith(b"$Comments")):
+        return "it does not begin with $MeshFormat, so it is not a Gmsh .msh file"
+    return ""
 
 
 def physical_names(path) -> dict[str, tuple[int, int]]:
