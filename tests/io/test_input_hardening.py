@@ -266,8 +266,13 @@ HUGE = "1" + "0" * 400        # an integer no float can hold
      "supports[0].nodes.segment: the segment starts and ends at (0, -1); give two distinct "
      "points"),                                                  # no file or table before
     (LOWER_MESH, LOWER_MESH.replace("x = [0.0, 2.0]", "x = [-1e308, 1e308]"),
-     "bodies[0].mesh.rectangle.x: the coordinate -1e+308 is too large: a mesh coordinate has "
-     "a magnitude of at most 1e+100"),
+     "bodies[0].mesh.rectangle.x: the coordinate -1e+308 is too large: a coordinate has a "
+     "magnitude of at most 1e+100"),
+    ('nodes = "bottom"\n[[loads]]', "nodes = { near = [1e308, 1e308] }\n[[loads]]",
+     "supports[0].nodes.near: the coordinate 1e+308 is too large"),   # selected node 0
+    ('nodes = "bottom"\n[[loads]]',
+     "nodes = { segment = [[-1e308, -1.0], [1e308, -1.0]] }\n[[loads]]",
+     "supports[0].nodes.segment: the coordinate -1e+308 is too large"),
     (LOWER_MESH, "mesh = { grid = { x = [0.0, 1.0, 1.0, 2.0], y = [-1.0, 0.0] } }",
      "bodies[0].mesh.grid.x: the grid lines must be strictly increasing; entry 2 (1) follows "
      "1"),

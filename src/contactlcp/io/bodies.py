@@ -10,8 +10,8 @@ from contactlcp.fem.checks import check_geometry
 from contactlcp.fem.mesh import MAX_NODES
 from contactlcp.fem.model import CONTINUUM_ELEMENTS, FRAME_ELEMENTS
 from contactlcp.io import selections
-from contactlcp.io.fields import (MAX_COORDINATE, Table, describe, integer_text, listing,
-                                  passing, quote, suggest)
+from contactlcp.io.fields import (Table, describe, integer_text, listing, passing, quote,
+                                  suggest)
 from contactlcp.io.gmsh import read_mesh
 from contactlcp.io.shapes import grid, quadrilateral
 
@@ -129,16 +129,9 @@ def body(t: Table, known: dict[str, fem.Material], model: fem.Model) -> fem.Body
     return made
 
 
-def _coordinates(t: Table, key: str, values) -> None:
-    for v in values:
-        if abs(v) > MAX_COORDINATE:
-            raise t.error(key, f"the coordinate {v:g} is too large: a mesh coordinate has a "
-                               f"magnitude of at most {MAX_COORDINATE:g}")
-
-
 def _interval(t: Table, key: str) -> list[float]:
     lo, hi = t.numbers(key, 2, expected=f"[{key}min, {key}max]")
-    _coordinates(t, key, (lo, hi))
+    t.coordinates(key, (lo, hi))
     if not lo < hi:
         raise t.error(key, f"[{lo:g}, {hi:g}]: expected [{key}min, {key}max] with "
                            f"{key}min < {key}max")
@@ -163,7 +156,7 @@ def _grid_lines(g: Table, key: str) -> list[float]:
                                       "two, strictly increasing")
     if len(v) < 2:
         raise g.error(key, f"expected at least two grid lines, got {len(v)}")
-    _coordinates(g, key, v)
+    g.coordinates(key, v)
     for i in range(1, len(v)):
         if not v[i] > v[i - 1]:
             raise g.error(key, f"the grid lines must be strictly increasing; entry {i} "
@@ -186,7 +179,7 @@ def _mesh(mt: Table, kind: str, element: str) -> fem.Mesh:
         g.allow(("corners", "n"), "a quadrilateral mesh")
         corners = g.points("corners", 4, expected="four corners [[x, y], …] in "
                                                   "counter-clockwise order")
-        _coordinates(g, "corners", [c for p in corners for c in p])
+        g.coordinates("corners", [c for p in corners for c in p])
         n1, n2 = g.integers("n", 2, expected=counts, minimum=1)
         _nodes_limit(g, "n", f"{_cells([n1, n2])} cells", (n1 + 1) * (n2 + 1))
         with passing(g, "corners"):
@@ -199,9 +192,9 @@ def _mesh(mt: Table, kind: str, element: str) -> fem.Mesh:
             return grid(xs, ys, element=cells)
     g.allow(("from", "to", "n"), "a line mesh")
     p0 = g.numbers("from", 2, expected="a point [x, y]")
-    _coordinates(g, "from", p0)
+    g.coordinates("from", p0)
     p1 = g.numbers("to", 2, expected="a point [x, y]")
-    _coordinates(g, "to", p1)
+    g.coordinates("to", p1)
     if p0 == p1:
         raise g.error("to", f"the line ends where it starts ({p0}); give two distinct points")
     n = g.integer("n", expected="the number of elements, an integer >= 1", minimum=1)

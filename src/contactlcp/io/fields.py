@@ -261,6 +261,14 @@ class Table:
                              + ("" if allow_inf else _first_not_finite(value)))
         return [float(v) for v in value]
 
+    def coordinates(self, key: str, values) -> None:
+        """Coordinates of ``key`` (already read) must be at most MAX_COORDINATE in
+        magnitude, so that squared distances stay finite."""
+        for v in values:
+            if abs(v) > MAX_COORDINATE:
+                raise self.error(key, f"the coordinate {v:g} is too large: a coordinate has a "
+                                      f"magnitude of at most {MAX_COORDINATE:g}")
+
     def integers(self, key: str, length: int | None = None, default=REQUIRED,
                  expected: str = "an array of integers", minimum: int | None = None):
         value = self.raw(key, default, expected)

@@ -36,6 +36,8 @@ def interface(t: Table, model, dofmap, earlier: list) -> Interface:
     gap = _gap(t)
     normal = _normal(t)
     base_point = t.numbers("base_point", 2, None, "a point [x, y] on the rigid base")
+    if base_point is not None:
+        t.coordinates("base_point", base_point)
     if base_point is not None and b is not None:
         raise t.error("base_point", "base_point is for a rigid base (an interface without "
                                     "b); this interface has side b")

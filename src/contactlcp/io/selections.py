@@ -39,6 +39,7 @@ def _coordinate_args(t: Table, form: str) -> dict:
         return {form: t.number(form, expected=f"the coordinate {form} of the line [length]")}
     if form == "segment":
         p0, p1 = t.points("segment", 2, expected="two points [[x0, y0], [x1, y1]]")
+        t.coordinates("segment", p0 + p1)
         if p0 == p1:
             raise t.error("segment", f"the segment starts and ends at ({p0[0]:g}, {p0[1]:g}); "
                                      "give two distinct points")
@@ -141,6 +142,7 @@ def nodes(owner: Table, key: str, body):
                 raise t.error("tol", "a tolerance does not apply to 'near' (it takes the "
                                      "nearest node, however far)")
             point = t.numbers("near", 2, expected="a point [x, y]")
+            t.coordinates("near", point)
             with passing(t, "near"):
                 ids = np.array([selection.nearest_node(body, point)])
         else:
