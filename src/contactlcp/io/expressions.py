@@ -19,6 +19,7 @@ from __future__ import annotations
 import ast
 import math
 import operator
+from collections import deque
 
 import numpy as np
 
@@ -132,9 +133,9 @@ def _postorder(root: ast.AST) -> list[ast.AST]:
 def _check(tree: ast.Expression) -> list[ast.AST]:
     """Check every node (breadth first, before evaluating anything) and the nesting
     depth; the nodes in evaluation order."""
-    todo = [tree.body]
+    todo = deque([tree.body])
     while todo:                         # breadth first: the outermost error is reported
-        node = todo.pop(0)
+        node = todo.popleft()
         _check_node(node)
         todo.extend(_children(node))
     program = _postorder(tree.body)
@@ -165,8 +166,8 @@ def _evaluate(program: list[ast.AST], x: np.ndarray, y: np.ndarray):
         elif isinstance(node, ast.BinOp):
             b, a = stack.pop(), stack.pop()
             v = _BINARY[type(node.op)](a, b)
-            stack.append(np.asarray(v, dtype=float) if isinstance(node.op, (ast.BitAnd, ast.BitOr))
-                         else v)
+            logical = isinstance(node.op, (ast.BitAnd, ast.BitOr))
+            stack.append(np.asarray(v, dtype=float) if logical else v)   # 0/1, not bool
         elif isinstance(node, ast.UnaryOp):
             stack.append(_UNARY[type(node.op)](stack.pop()))
         elif isinstance(node, ast.Compare):
