@@ -132,8 +132,9 @@ def suggest(word: str, known: Iterable[str]) -> str:
     """``" (did you mean 'x'?)"`` for the closest known word, or ``""``."""
     if not isinstance(word, str) or len(word) > 200:
         return ""
-    close = difflib.get_close_matches(word, [k for k in known if len(k) <= 200], n=1,
-                                      cutoff=0.6)
+    known = [k for k in known if len(k) <= 200]
+    same = [k for k in known if k.casefold() == word.casefold()]   # 'T3' for 't3'
+    close = same or difflib.get_close_matches(word, known, n=1, cutoff=0.6)
     return f" (did you mean {quote(close[0])}?)" if close else ""
 
 
