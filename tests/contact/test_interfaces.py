@@ -185,3 +185,14 @@ def test_checks_are_not_blinded_by_a_stiffness_contrast():
 def test_bad_interface_values(kwargs, words):
     with pytest.raises(ModelError, match=words):
         cl.solve(block(H=0.0, **kwargs))
+
+
+def test_an_infinite_gap_given_in_python_names_the_node():
+    # before: an IndexError inside the error message for +inf
+    import contactlcp as cl
+    from contactlcp import fem
+    from contactlcp.errors import ModelError
+    m = fem.Model()
+    m.add(fem.continuum("b", fem.rectangle(0, 1, 0, 1, 2, 2), fem.Material(E=1e9, nu=0.2)))
+    with pytest.raises(ModelError, match=r"gap inf at x = 0, y = 0 must be a finite"):
+        cl.solve(m, [cl.Interface("i", "b", "bottom", gap=float("inf"))])

@@ -193,7 +193,7 @@ def _gaps_given(iface: Interface, xa: np.ndarray) -> np.ndarray | None:
         raise ModelError(f"interface {iface.name!r}: gap has {g.size} values for "
                          f"{len(xa)} nodes of side A; give one per node, a number or gap(x, y)")
     if np.any(~np.isfinite(g)) or np.any(g < 0.0):
-        i = int(np.flatnonzero(~(g >= 0.0))[0])
+        i = int(np.flatnonzero(~(np.isfinite(g) & (g >= 0.0)))[0])
         raise ModelError(f"interface {iface.name!r}: gap {float(g[i])!r} at x = {xa[i, 0]:.4g}, "
                          f"y = {xa[i, 1]:.4g} must be a finite number >= 0")
     return g
