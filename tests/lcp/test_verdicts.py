@@ -74,3 +74,17 @@ def test_lcp_error_measures_a_wrong_solution():
     # z·0.9 leaves w = −0.1 against the scale max|q| = 1
     assert lcp_error(M, q, z * 0.9) == pytest.approx(0.1, rel=1e-12)
     assert lcp_error(M, q, np.array([-0.1, 0.5])) > 1e-2
+
+
+def test_a_ray_is_checked_on_the_given_data():
+    from contactlcp.lcp.lemke import _ray_error
+    from contactlcp.lcp.result import Ray
+    # w = M z + q with M = [[0, -1], [1, 0]] (PSD) and q = (-1, -1) is infeasible
+    M = np.array([[0.0, -1.0], [1.0, 0.0]])
+    q = np.array([-1.0, -1.0])
+    res = lemke(M, q)
+    assert res.status == "ray"
+    assert _ray_error(M, np.ones(2), res.ray) <= 1e-12
+    # the same direction with a w that M does not give is not a ray of this problem
+    bad = Ray(res.ray.entering, res.ray.z, res.ray.w + 0.5, res.ray.parameter)
+    assert _ray_error(M, np.ones(2), bad) > 1e-2
