@@ -230,6 +230,9 @@ def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactRes
             out.message = (f"The LCP path ended after {res.steps} steps, but the result fails "
                            f"its checks ({', '.join(bad)}): numerical trouble, not a "
                            "solution.")
+    elif res.status == "ray" and res.ray is None:       # no direction to read
+        out.status = "failed"
+        out.message = "The LCP ended on a ray without a direction: " + res.message
     elif res.status == "ray":
         mech = mechanism(basic, lcp, res.ray.z)
         out.status, out.mechanism = "mechanism", mech

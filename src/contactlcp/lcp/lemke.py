@@ -878,7 +878,14 @@ def _load_path_scaled(M, q_load, q_fixed, z_start, tol, max_steps, keep_states,
         z0 = z_start
         w0 = M @ z0 + q_fixed
         ztol, wtol = path.var_tol[n], path.var_tol[0]
-        if z0.min() < -ztol or w0.min() < -wtol or np.any((z0 > ztol) & (w0 > wtol)):
+        # judged with the default tolerance (not a confirming run's tight one) against
+        # the size of the terms of M z0 + q_fixed: in a contact LCP w0 is R g0 − R g0,
+        # zero up to round-off of R g0, which can exceed max|q| many times (large gaps)
+        check = Tolerances().zero
+        wscale = np.maximum(np.abs(M) @ np.abs(z0), np.abs(q_fixed).max(initial=0.0))
+        zscale = max(float(np.abs(z0).max(initial=0.0)), 1.0)
+        zbad, wbad = check * zscale, check * np.maximum(wscale, 1.0)
+        if z0.min() < -zbad or np.any(w0 < -wbad) or np.any((z0 > zbad) & (w0 > wbad)):
             i = int(np.argmax(np.abs(np.minimum(z0, w0))))
             raise ValueError(
                 f"z_start is not a solution of the LCP at load factor 0 (M, q_fixed): "
@@ -923,6 +930,7 @@ def _load_path_scaled(M, q_load, q_fixed, z_start, tol, max_steps, keep_states,
                 z=start.z, w=start.w, status=start.status if not start.success else NUMERICAL,
                 steps=0, residual=start.residual, message=msg, algorithm="load_path",
                 parameter=0.0, load_factor=0.0, start_steps=start_steps,
+                ray=start.ray if not start.success else None,
             )
     else:
         path.clean()
