@@ -54,11 +54,19 @@ def test_the_checks_see_an_error_of_a_millionth_of_the_load():
     one pair force must fail the equilibrium checks."""
     res = cl.solve(stiff_on_soft(1e12))
     basic = copy.copy(res.basic)
-    basic.R_F = res.basic.R_F.copy()
-    basic.R_F[0] += 1e-6 * P * WIDTH
+    exact = res.basic.scheme_response
+
+    def off_by_a_millionth(active, d):   # the reported forces, one pair wrong
+        u, rigid, x = exact(active, d)
+        x = x.copy()
+        x[0] += 1e-6 * P * WIDTH
+        return u, rigid, x
+
+    basic.scheme_response = off_by_a_millionth
     _, _, _, checks = recover(basic, res.lcp, res.lcp_result.z, res.lcp_result.residual)
     assert checks["body equilibrium"] > 1e-7
-    assert checks["force consistency"] > 1e-8   # the LCP forces against the field
+    _, _, _, clean = recover(res.basic, res.lcp, res.lcp_result.z, res.lcp_result.residual)
+    assert clean["body equilibrium"] <= 1e-12
 
 
 def test_a_result_without_checks_does_not_pass_them():

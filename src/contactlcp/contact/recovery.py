@@ -88,8 +88,20 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     dofmap = system.dofs
     m, tan = pairs.m, pairs.tangential
     d = lcp.dislocations(z)
-    x = basic.R @ d + basic.R_F
-    u, u_rigid, x_field = basic.response_parts(d)
+    x_lcp = basic.R @ d + basic.R_F
+    # the final working scheme solved in the finite-element space: open pairs have no
+    # link (their force is zero exactly), closed ones hold their gap at zero and their
+    # slip at the LCP's value; the LCP's own forces are kept for comparison
+    closed = z[:m] <= 1e-12 * max(float(np.abs(z).max(initial=0.0)),
+                                  float(pairs.g0.max(initial=0.0)), 1e-300)
+    active = np.concatenate([closed, closed[tan] | (pairs.kind[tan] == TRESCA)])
+    scheme = basic.scheme_response(active, d)
+    if scheme is None:       # a part the scheme leaves free: the basic system's field
+        u, u_rigid, x_field = basic.response_parts(d)
+        x = x_lcp
+    else:
+        u, u_rigid, x = scheme
+        x_field = x_lcp
     delta = _relative_motion(pairs, dofmap, u)
     gap = pairs.g0 + np.einsum("ij,ij->i", delta, pairs.normal)
     slip = np.einsum("ij,ij->i", delta, pairs.tangent)
@@ -126,11 +138,30 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
                       sigma_n=sigma_n, tau=tau, limit=limit)
 
     checks = _checks(basic, pairs, table, u, reactions, contact, x, x_field, z, scales)
-    # complementarity of the LCP itself, each row in its own scale (gaps and slips in
-    # the model's displacement scale, forces and reserves in its force scale)
-    w = lcp.M @ z + lcp.q_load + lcp.q_fixed
-    checks["complementarity"] = float(np.abs(np.minimum(z / dscale, w / fscale)).max(initial=0.0))
+    checks["complementarity"] = _complementarity(pairs, table, scales)
     return table, u, reactions, checks
+
+
+def _complementarity(pairs: Pairs, table: PairTable, scales: Scales) -> float:
+    """Complementarity of the reported results, each condition in its own scale (gaps
+    and slips in the displacement scale, forces in the force scale): a pair is open
+    or pressed (``min(gap, x_n) = 0``); a pressed pair sticks or is on its limit
+    (``min(|slip|, limit − |x_t|) = 0``, Tresca pairs whatever their gap), and a pair
+    that slips is pushed against its slip (``x_t · slip ≤ 0``)."""
+    ds, fs = scales.displacement, scales.force
+    worst = float(np.abs(np.minimum(table.gap / ds, table.x_n / fs)).max(initial=0.0))
+    friction = pairs.kind != FRICTIONLESS
+    pressed = table.gap / ds <= table.x_n / fs
+    rows = friction & (pressed | (pairs.kind == TRESCA))
+    if rows.any():
+        s, xt, lim = table.slip[rows], table.x_t[rows], table.limit[rows]
+        reserve = np.where(np.isfinite(lim), lim - np.abs(xt), np.inf)
+        worst = max(worst, float(np.abs(np.minimum(np.abs(s) / ds, reserve / fs)).max()))
+        slipping = np.abs(s) / ds > 1e-9
+        if slipping.any():
+            worst = max(worst, float(np.maximum(0.0, np.sign(s[slipping]) * xt[slipping]).max()
+                                     / fs))
+    return worst
 
 
 @dataclass(frozen=True)

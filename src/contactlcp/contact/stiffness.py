@@ -251,6 +251,36 @@ class BasicSystem:
         u, _, x = self.response_parts(d, load)
         return u, x
 
+    def scheme_response(self, active: np.ndarray, d: np.ndarray):
+        """``(u, u_rigid, x)`` of the working scheme in which only the links ``active``
+        (a boolean mask over the links) are held, with dislocations ``d`` on them and
+        the external loads; the other links carry no force (``x = 0`` there exactly).
+        None when that scheme is singular (a part it leaves free).
+
+        This is the final state of the LCP solved again in the finite-element space: a
+        pair that stays open has no link, instead of one dislocated by ``z_n − g0``, a
+        difference that loses the digits of the gap (with gaps far larger than the
+        elastic displacements, ``R (z_n − g0)`` is round-off of ``R g0``)."""
+        s = self.system
+        Bf = self.B[:, s.free][active]
+        try:
+            solver = SaddleSolver(s.K[s.free][:, s.free], self.modes, Bf.T, Bf)
+        except RuntimeError:
+            return None
+        f_modes = self.modes.T.T @ s.f[s.free]
+        rhs = solver.rhs(self._rhs_u, d[active] - self._d_fixed[active], f_modes)
+        uf, rigid_f, xa = solver.split(solver.solve(rhs), s.free.size)
+        if not (np.all(np.isfinite(uf)) and np.all(np.isfinite(xa))):
+            return None
+        u = np.zeros(s.dofs.n_dofs)
+        u[s.fixed] = s.values
+        u[s.free] = uf
+        rigid = np.zeros(s.dofs.n_dofs)
+        rigid[s.free] = rigid_f
+        x = np.zeros(self.n_links)
+        x[active] = xa
+        return u, rigid, x
+
     def response_parts(self, d: np.ndarray, load: bool = True):
         """``(u, u_rigid, x)``: as :meth:`response`, with the rigid-motion part of ``u``
         (zero outside the parts held only by contact) apart, for ``K u`` without it."""
