@@ -8,8 +8,10 @@ from contactlcp.errors import ModelError
 
 __version__ = "0.1.0"
 
-from contactlcp.analysis import ContactModel, ContactResult, solve  # noqa: E402
+from contactlcp.analysis import (ContactModel, ContactResult, PreparedModel, prepare,  # noqa: E402
+                                 solve)
 from contactlcp.contact import Interface  # noqa: E402
 
-__all__ = ["ModelError", "ContactModel", "ContactResult", "Interface", "solve",
+__all__ = ["ModelError", "ContactModel", "ContactResult", "PreparedModel", "Interface", "prepare",
+           "solve",
            "__version__"]
