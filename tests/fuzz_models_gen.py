@@ -1738,8 +1738,9 @@ def verify(case: Case, res: dict) -> tuple[list[str], dict]:
         res_f = (F[0] + acc[name][0], F[1] + acc[name][1])
         res_m = F[2] + acc[name][2]
         # the scale: the applied load, or the sum of the pair forces on the body (a
-        # middle block passes on more than its own load)
-        scale = max(math.hypot(F[0], F[1]), mag[name], 1e-300)
+        # middle block passes on more than its own load); at least a millionth of the
+        # model's load (an unloaded body's forces are round-off of its neighbours')
+        scale = max(math.hypot(F[0], F[1]), mag[name], 1e-6 * Fs, 1e-300)
         for k, comp in ((0, "x"), (1, "y")):
             check("equilibrium", abs(res_f[k]) / scale,
                   f"body {name!r}: applied F{comp} = {F[k]:.6g}, contact {acc[name][k]:.6g}")

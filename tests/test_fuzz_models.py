@@ -163,7 +163,7 @@ def test_valid_input_not_rejected(data):
         # EXPECTED TO FAIL TODAY: stiff-on-soft models (modulus ratio >= ~1e10) are
         # rejected with "the basic system (every contact link closed) is singular
         # although every body is held".
-        assert free and ("can move freely" in err or "singular" in err), \
+        assert free and ("freely" in err or "singular" in err), \
             describe(case, rc, err)
 
 

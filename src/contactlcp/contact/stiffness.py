@@ -133,8 +133,9 @@ class SaddleSolver:
     ``G`` (free DOFs × links) maps link forces to nodal forces on the structure and
     ``H`` (links × free DOFs) gives the links' relative displacements; in the basic
     system both are ``B`` (``G = Bᵀ``). Rows and columns are scaled by the inverse
-    square root of the stiffness diagonal (and the links and modes to unit size), so
-    that bodies of any stiffness ratio give pivots of one size, and each solve is
+    square root of the stiffness diagonal (and the links and modes to unit size; Ruiz's
+    equilibration where that leaves a tiny pivot), so that bodies of any stiffness
+    ratio give pivots of one size, and each solve is
     refined iteratively against the unscaled matrix, whose mode rows hold no ``K``.
     Raises ``RuntimeError`` when the system is singular.
     """
@@ -153,31 +154,29 @@ class SaddleSolver:
                      [None, sp.csr_matrix((modes.k, modes.k)), GT],
                      [H[:, kept], HT, sp.csr_matrix((self.n_x, self.n_x))]], format="csc")
         self.A = A
-        diag = np.abs(K_kk.diagonal())
-        du = 1.0 / np.sqrt(np.where(diag > 0, diag, 1.0))
-        # links and modes to unit size after the DOF scaling
-        Hs = sp.csr_matrix(H[:, kept] @ sp.diags(du))
-        Gs = sp.csc_matrix(sp.diags(du) @ G[kept])
-        # a link by its deformation entries (those of the modes are not scaled yet);
-        # by the modes only where it touches no deformation DOF
-        hs, gs = _absmax(Hs, 1), _absmax(Gs, 0)
-        dx_row = _inv_max(np.where(hs > 0, hs, _absmax(HT, 1)))
-        dx_col = _inv_max(np.where(gs > 0, gs, _absmax(GT, 0)))
-        # the modes a hundredth of unit size: their rows and columns touch every link of
-        # their part, and at full size partial pivoting takes them early and fills the
-        # factors (2.3e6 against 1.1e6 nonzeros at 250 pairs; 0.8e6 without the modes)
-        dr_row = 1e-2 * _inv_max(_absmax(sp.diags(dx_col) @ GT.T, 0))
-        dr_col = 1e-2 * _inv_max(_absmax(sp.diags(dx_row) @ HT, 0))
-        self.row_scale = np.concatenate([du, dr_row, dx_row])
-        self.col_scale = np.concatenate([du, dr_col, dx_col])
-        As = sp.csc_matrix(sp.diags(self.row_scale) @ A @ sp.diags(self.col_scale))
-        with np.errstate(all="ignore"):
-            # minimum degree on A + Aᵀ (the pattern is symmetric): half the fill of
-            # COLAMD for the basic system (3.3e6 against 6.6e6 nonzeros at 1000 pairs)
-            self.lu = spla.splu(As, permc_spec="MMD_AT_PLUS_A")
-        piv = np.abs(self.lu.U.diagonal())
-        if not (np.all(np.isfinite(piv)) and piv.size and piv.min() > 1e-13 * piv.max()):
-            raise RuntimeError("singular")
+        for scaling in ("diagonal", "equilibrated"):
+            if scaling == "diagonal":
+                self.row_scale, self.col_scale = _diagonal_scaling(K_kk, G[kept], H[:, kept],
+                                                                   GT, HT)
+            else:
+                # the fallback when the first gives a tiny pivot: Ruiz's equilibration
+                # (a stiff block with a beam floating on it, moduli 1e10 apart, had a
+                # pivot ratio of 3e-17 with the diagonal scaling and 7e-9 so); it fills
+                # the factors more (1.3e7 against 1.1e7 nonzeros at 250 pairs)
+                r, c = _equilibrate(A)
+                m0, m1 = self.n_u, self.n_u + self.n_r
+                r[m0:m1] *= 1e-2
+                c[m0:m1] *= 1e-2
+                self.row_scale, self.col_scale = r, c
+            As = sp.csc_matrix(sp.diags(self.row_scale) @ A @ sp.diags(self.col_scale))
+            with np.errstate(all="ignore"):
+                # minimum degree on A + Aᵀ (the pattern is symmetric): half the fill of
+                # COLAMD for the basic system (3.3e6 against 6.6e6 nonzeros at 1000 pairs)
+                self.lu = spla.splu(As, permc_spec="MMD_AT_PLUS_A")
+            piv = np.abs(self.lu.U.diagonal())
+            if np.all(np.isfinite(piv)) and piv.size and piv.min() > 1e-13 * piv.max():
+                return
+        raise RuntimeError("singular")
 
     def solve(self, rhs: np.ndarray, refine: int = 2) -> np.ndarray:
         """``A⁻¹ rhs`` (one or several right-hand sides as columns), refined."""
@@ -206,6 +205,38 @@ class SaddleSolver:
         u[self.modes.kept] = sol[:self.n_u]
         rigid = self.modes.T @ sol[self.n_u:self.n_u + self.n_r]
         return u + rigid, rigid, -sol[self.n_u + self.n_r:]
+
+
+def _diagonal_scaling(K_kk, G_k, H_k, GT, HT):
+    """Row and column scales of the saddle matrix: ``1/√K_ii`` on the deformation DOFs,
+    then the links to unit size (by their deformation entries; by the modes only where
+    a link touches no deformation DOF), then the modes to a hundredth of unit size:
+    their rows and columns touch every link of their part, and at full size partial
+    pivoting takes them early and fills the factors (2.3e6 against 1.1e6 nonzeros at
+    250 pairs; 0.8e6 without the modes)."""
+    diag = np.abs(K_kk.diagonal())
+    du = 1.0 / np.sqrt(np.where(diag > 0, diag, 1.0))
+    Hs = sp.csr_matrix(H_k @ sp.diags(du))
+    Gs = sp.csc_matrix(sp.diags(du) @ G_k)
+    hs, gs = _absmax(Hs, 1), _absmax(Gs, 0)
+    dx_row = _inv_max(np.where(hs > 0, hs, _absmax(HT, 1)))
+    dx_col = _inv_max(np.where(gs > 0, gs, _absmax(GT, 0)))
+    dr_row = 1e-2 * _inv_max(_absmax(sp.diags(dx_col) @ GT.T, 0))
+    dr_col = 1e-2 * _inv_max(_absmax(sp.diags(dx_row) @ HT, 0))
+    return np.concatenate([du, dr_row, dx_row]), np.concatenate([du, dr_col, dx_col])
+
+
+def _equilibrate(A: sp.spmatrix, sweeps: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """Row and column scales ``r, c`` that make ``diag(r) A diag(c)`` have a largest
+    entry of about 1 in every row and column (Ruiz's iteration), as powers of two."""
+    r, c = np.ones(A.shape[0]), np.ones(A.shape[1])
+    A = sp.csr_matrix(abs(A))
+    for _ in range(sweeps):
+        M = sp.diags(r) @ A @ sp.diags(c)
+        rm, cm = _absmax(M, 1), _absmax(M, 0)
+        r /= np.sqrt(np.where(rm > 0, rm, 1.0))
+        c /= np.sqrt(np.where(cm > 0, cm, 1.0))
+    return 2.0 ** np.round(np.log2(r)), 2.0 ** np.round(np.log2(c))
 
 
 def _absmax(M: sp.spmatrix, axis: int) -> np.ndarray:
