@@ -1785,9 +1785,11 @@ def case_from_header(text: str, name: str = "reproducer") -> Case:
         # expect-interface: upper|lower a=upper b=lower normal=0,1 law=coulomb f=0.5
         #              [tresca=<stress> thickness=1 gap=<g0>]   (b=- for a rigid base)
         # run: --algorithm load     (extra options of contactlcp solve)
+        # expect-warning: TEXT      (a warning line of the output must contain TEXT)
     """
     case = Case(name, {}, text, {"family": name})
     case.expect, case.run = None, []
+    case.warning = None
     for line in text.splitlines():
         if not line.startswith("#"):
             continue
@@ -1798,6 +1800,8 @@ def case_from_header(text: str, name: str = "reproducer") -> Case:
             case.expect = frozenset(int(w) for w in words)
         elif key == "run":
             case.run = words
+        elif key == "expect-warning":
+            case.warning = body.split(":", 1)[1].strip()
         elif key == "expect-body":
             kv = dict(w.split("=", 1) for w in words[1:])
             F = (float(kv.get("Fx", 0)), float(kv.get("Fy", 0)), float(kv.get("M", 0)))

@@ -145,10 +145,13 @@ def test_bad_input_is_rejected(data):
     # (any other exception propagates: a bug)
     rc, out, err, res = solve(case)
     assert rc != 3, describe(case, rc, err)
-    # EXPECTED TO FAIL TODAY for "geometry: reversed normal" and "geometry: side a wrong
-    # face": the file loads and solves (exit 0 or 2) although the normal points out of
-    # body A / side A is the face turned away from side B.
-    assert rc == 1 and not loaded, describe(case, rc, err)
+    # a reversed normal and side A on the wrong face are valid input that is probably
+    # not what was meant: they load, solve, and must say so in a warning (issue 9: "a
+    # warning printed with the result, or an error, with what to do")
+    warned = any(w in out for w in ("faces away from side B",
+                                    "points from side A into side B",
+                                    "more than half the depth of the body"))
+    assert (rc == 1 and not loaded) or (loaded and warned), describe(case, rc, err)
 
 
 @settings(max_examples=examples(150), **SETTINGS)
@@ -269,6 +272,9 @@ def test_reproducer(path):
         label = algorithm or " ".join(extra)
         if "Traceback" in err or "internal error" in err:
             problems.append(f"[{label}] internal error: {err.strip()[-300:]}")
+        if case.warning and not any(case.warning in line for line in out.splitlines()
+                                    if line.strip().startswith("warning:")):
+            problems.append(f"[{label}] no warning containing {case.warning!r}")
         if rc not in case.expect:
             problems.append(f"[{label}] exit {rc}, expected {sorted(case.expect)}: "
                             f"{_message(out)[:300]} {err.strip()[-200:]}")
