@@ -56,8 +56,8 @@ def test_the_checks_see_an_error_of_a_millionth_of_the_load():
     basic = copy.copy(res.basic)
     exact = res.basic.scheme_response
 
-    def off_by_a_millionth(active, d):   # the reported forces, one pair wrong
-        u, rigid, x = exact(active, d)
+    def off_by_a_millionth(*args):      # the reported forces, one pair wrong
+        u, rigid, x = exact(*args)
         x = x.copy()
         x[0] += 1e-6 * P * WIDTH
         return u, rigid, x

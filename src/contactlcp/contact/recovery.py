@@ -16,6 +16,7 @@ import numpy as np
 from contactlcp.contact.formulation import ContactLCP
 from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA, Pairs
 from contactlcp.contact.stiffness import BasicSystem
+from contactlcp.fem import without_rigid_motion
 
 __all__ = ["PairTable", "recover", "Event", "events", "Mechanism", "mechanism"]
 
@@ -92,10 +93,27 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     # the final working scheme solved in the finite-element space: open pairs have no
     # link (their force is zero exactly), closed ones hold their gap at zero and their
     # slip at the LCP's value; the LCP's own forces are kept for comparison
-    closed = z[:m] <= 1e-12 * max(float(np.abs(z).max(initial=0.0)),
-                                  float(pairs.g0.max(initial=0.0)), 1e-300)
+    zs = 1e-12 * max(float(np.abs(z).max(initial=0.0)), float(pairs.g0.max(initial=0.0)),
+                     1e-300)
+    closed = z[:m] <= zs
     active = np.concatenate([closed, closed[tan] | (pairs.kind[tan] == TRESCA)])
-    scheme = basic.scheme_response(active, d)
+    # a pair that slips is on its limit: x_t = −sign(slip) f x_n (Coulomb, rough) or
+    # −sign(slip) r (Tresca), a force, not a held slip
+    mt = tan.size
+    dt = z[m:m + mt] - z[m + mt:]
+    slipping = active[m:] & (np.abs(dt) > zs)
+    kind_t = pairs.kind[tan]
+    coulomb_t = (kind_t == COULOMB) | (kind_t == ROUGH)
+    follower = np.zeros(m + mt)
+    known = np.zeros(m + mt)
+    sign = -np.sign(dt)
+    follower[m:] = np.where(slipping & coulomb_t, sign * pairs.friction[tan], 0.0)
+    known[m:] = np.where(slipping & (kind_t == TRESCA), sign * pairs.limit[tan], 0.0)
+    on_limit = active.copy()
+    on_limit[m:] &= ~slipping
+    scheme = basic.scheme_response(on_limit, d, follower, known)
+    if scheme is None:       # sliding undetermined (a body that slides on every pair)
+        scheme = basic.scheme_response(active, d)
     if scheme is None:       # a part the scheme leaves free: the basic system's field
         u, u_rigid, x_field = basic.response_parts(d)
         x = x_lcp
@@ -114,13 +132,14 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     limit[pairs.kind == FRICTIONLESS] = 0.0
 
     # reactions at supports: K u − f − (contact forces on the structure), with K acting
-    # on the deformation only (K times a rigid motion is zero; in floating point it is
-    # round-off of the size of a stiff body's stiffness times its displacement)
+    # on u less each part's best-fitting rigid motion (K times a rigid motion is zero;
+    # in floating point it is round-off of a stiff body's stiffness times the motion)
     contact = _pair_force_vector(pairs, dofmap, x_n, x_t, np.ones(m, bool))
-    r_all = system.K @ (u - u_rigid) - system.f - contact
+    u_def = without_rigid_motion(system, u)
+    r_all = system.K @ u_def - system.f - contact
     reactions = np.zeros(dofmap.n_dofs)
     reactions[system.fixed] = r_all[system.fixed]
-    scales = Scales.of(system, reactions, u, u_rigid, pairs)
+    scales = Scales.of(system, reactions, u, u - u_rigid, pairs)
     fscale, dscale = scales.force, scales.displacement
     # open: separated, or touching without any normal force (the pair carries nothing)
     is_open = (gap / dscale > x_n / fscale) | (x_n <= 1e-12 * fscale)
@@ -175,32 +194,41 @@ class Scales:
     force: float
     displacement: float
     size: float
-    #: forces below this are round-off: 1e-6 of stiffness × deformation, body by body
+    #: the force scale of a model whose forces are all round-off (else 0)
     round_off: float = 0.0
 
     @staticmethod
-    def of(system, reactions: np.ndarray, u: np.ndarray, u_rigid: np.ndarray,
+    def of(system, reactions: np.ndarray, u: np.ndarray, u_held: np.ndarray,
            pairs: Pairs) -> "Scales":
+        """``u_held``: the displacements less the rigid motions of the parts held only by
+        contact (those are unknowns of their own, not products with ``K``)."""
         dm = system.dofs
         coords = dm.coords
         size = float(np.ptp(coords, axis=0).max()) if len(coords) > 1 else 1.0
         force = float(np.abs(system.f).sum()) + float(np.abs(reactions).sum())
-        # with nothing loaded and nothing held (a prescribed motion that strains nothing)
-        # forces are round-off of K u; a floor of 1e-6 of it, body by body, so that the
-        # stiffness of one body never meets the displacement of another
+        # the round-off of a computed force: about 10 eps of stiffness × displacement,
+        # body by body (the stiffness of one body never meets the displacement of
+        # another). Forces within a thousand times that are noise: with nothing loaded
+        # and nothing strained (a prescribed motion that reaches nothing) they are
+        # measured against 1e8 times it, so that round-off passes. Larger forces are
+        # measured against themselves, and where their round-off exceeds 1e-8 of them
+        # (a block 1e8 stiffer than its base pushed by a prescribed displacement) the
+        # checks say so: the result cannot be certified to that accuracy.
         diag = np.abs(system.K.diagonal())
-        u_def = np.abs(u - u_rigid)
-        floor = 0.0
+        held = np.abs(u_held)
+        ku = 0.0
         for b in system.model.bodies:
             dofs = dm.node_dofs[dm.nodes(b.name)]
             dofs = dofs[dofs >= 0]
             if dofs.size:
-                floor = max(floor, float(diag[dofs].max()) * float(u_def[dofs].max()))
+                ku = max(ku, float(diag[dofs].max()) * float(held[dofs].max()))
+        noise = 10.0 * np.finfo(float).eps * ku
+        round_off = 1e8 * noise if force <= 1e3 * noise else 0.0
         nd = dm.node_dofs
         disp = max(float(np.abs(u[nd[:, :2]]).max(initial=0.0)),
                    float(pairs.g0.max(initial=0.0)) if pairs.m else 0.0)
-        return Scales(max(force, 1e-6 * floor, 1e-300), max(disp, 1e-300), max(size, 1e-300),
-                      1e-6 * floor)
+        return Scales(max(force, round_off, 1e-300), max(disp, 1e-300), max(size, 1e-300),
+                      round_off)
 
 
 def _joined_groups(model) -> list[list[str]]:
@@ -221,7 +249,7 @@ def _joined_groups(model) -> list[list[str]]:
 
 
 def _balance(dofmap, mask: np.ndarray, total: np.ndarray, known: np.ndarray,
-             floor: float) -> float:
+             floor: float, contact: np.ndarray | None = None) -> float:
     """Largest relative imbalance of the nodes ``mask``: force in x, in y and moment
     about their centre, each against the loads and reactions on them in that direction
     (``known``: what the data give, not what the solution computed), at least
@@ -244,10 +272,15 @@ def _balance(dofmap, mask: np.ndarray, total: np.ndarray, known: np.ndarray,
 
     fx, fy, mz, _ = parts(total)
     kx, ky, _, km = parts(known)
-    sx = max(float(np.abs(kx).sum()), floor)
-    sy = max(float(np.abs(ky).sum()), floor)
+    # a direction with no load is measured against the model's load (a millionth of
+    # it) and, so that the round-off of large self-balancing contact forces (the x
+    # components of pressure on a curved surface) passes, a millionth of those
+    cx, cy = (np.zeros(1), np.zeros(1)) if contact is None else parts(contact)[:2]
+    sx = max(float(np.abs(kx).sum()), floor, 1e-6 * float(np.abs(cx).sum()))
+    sy = max(float(np.abs(ky).sum()), floor, 1e-6 * float(np.abs(cy).sum()))
+    sc = 1e-6 * (float(np.abs(cx).sum()) + float(np.abs(cy).sum()))
     sm = max((float(np.abs(kx).sum()) + float(np.abs(ky).sum())) * max(size, 1e-300)
-             + float(np.abs(km).sum()), floor * max(size, 1e-300))
+             + float(np.abs(km).sum()), max(floor, sc) * max(size, 1e-300))
     return max(abs(fx.sum()) / sx, abs(fy.sum()) / sy, abs(mz.sum()) / sm)
 
 
@@ -258,15 +291,16 @@ def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z,
     f = system.f
     fscale, dscale, size = scales.force, scales.displacement, scales.size
     known = f + reactions
-    # a part that carries a millionth of the model's load is measured against that
-    # millionth: its forces' round-off comes from the whole model's
-    floor = max(1e-6 * fscale, scales.round_off)
+    # a part, or a direction, that carries less than 1e-4 of the model's load is
+    # measured against that: its forces' round-off comes from the whole model's (the
+    # x-reactions of a Hertz half-model, 6e-7 N of 1.7e6 N, balance to 4e-8 N)
+    floor = max(1e-4 * fscale, scales.round_off)
     # the whole model: loads + support reactions + forces from rigid bases, plus the pair
     # forces between bodies. Those cancel in force, but across an initial gap g0 the two
     # halves of a pair act g0 apart: a couple g0 x_t that small-displacement node-to-node
     # contact leaves in the balance; it is reported on its own ("gap couple").
     everything = np.ones(dofmap.n_dofs, bool)
-    eq = _balance(dofmap, everything, f + reactions + contact, known, floor)
+    eq = _balance(dofmap, everything, f + reactions + contact, known, floor, contact)
     between = pairs.node_b >= 0
     couple = abs(np.sum(pairs.g0[between] * table.x_t[between])) / (fscale * size)
     # every body on its own (bodies merged by joints as one): applied load + support
@@ -278,7 +312,8 @@ def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z,
         for name in group:
             dofs = dofmap.node_dofs[dofmap.nodes(name)]
             mask[dofs[dofs >= 0]] = True
-        worst_body = max(worst_body, _balance(dofmap, mask, total, known, floor))
+        worst_body = max(worst_body, _balance(dofmap, mask, total, known, floor,
+                                              np.where(mask, contact, 0.0)))
     coulomb = (pairs.kind == COULOMB) | (pairs.kind == ROUGH)
     cone = np.zeros(pairs.m)
     cone[coulomb] = np.abs(table.x_t[coulomb]) - pairs.friction[coulomb] * table.x_n[coulomb]

@@ -282,24 +282,47 @@ class BasicSystem:
         u, _, x = self.response_parts(d, load)
         return u, x
 
-    def scheme_response(self, active: np.ndarray, d: np.ndarray):
+    def scheme_response(self, active: np.ndarray, d: np.ndarray,
+                        follower: np.ndarray | None = None, known: np.ndarray | None = None):
         """``(u, u_rigid, x)`` of the working scheme in which only the links ``active``
         (a boolean mask over the links) are held, with dislocations ``d`` on them and
-        the external loads; the other links carry no force (``x = 0`` there exactly).
-        None when that scheme is singular (a part it leaves free).
+        the external loads; the other links carry no force, or a known one. None when
+        that scheme is singular (a part it leaves free).
+
+        ``follower`` (links; 0 where unused) puts, on the tangential link of a slipping
+        pair, the force ``follower × x_n`` of its normal link (Coulomb: ``x_t = ∓f x_n``)
+        instead of holding it; ``known`` (links) are forces of links that are not held
+        (a slipping Tresca pair: ``∓r``).
 
         This is the final state of the LCP solved again in the finite-element space: a
-        pair that stays open has no link, instead of one dislocated by ``z_n − g0``, a
-        difference that loses the digits of the gap (with gaps far larger than the
-        elastic displacements, ``R (z_n − g0)`` is round-off of ``R g0``)."""
+        pair that stays open has no link, instead of one dislocated by ``z_n − g0`` (a
+        difference that loses the digits of the gap: with gaps far larger than the
+        elastic displacements, ``R (z_n − g0)`` is round-off of ``R g0``), and a pair
+        that slips is on its friction limit exactly."""
         s = self.system
-        Bf = self.B[:, s.free][active]
+        m = self.pairs.m
+        tan = self.pairs.tangential
+        Bf = self.B[:, s.free]
+        H = Bf[active]
+        G = H
+        if follower is not None and np.any(follower):
+            # the normal link of a slipping pair also carries its tangential force
+            rows = np.flatnonzero(follower)                 # tangential links
+            normal = tan[rows - m]                          # their normal links
+            pos = np.full(self.n_links, -1)
+            pos[np.flatnonzero(active)] = np.arange(int(active.sum()))
+            extra = sp.csr_matrix((follower[rows], (pos[normal], rows)),
+                                  shape=(H.shape[0], self.n_links)) @ Bf
+            G = H + extra
+        f_free = self._rhs_u
+        if known is not None and np.any(known):
+            f_free = f_free + Bf.T @ known
         try:
-            solver = SaddleSolver(s.K[s.free][:, s.free], self.modes, Bf.T, Bf)
+            solver = SaddleSolver(s.K[s.free][:, s.free], self.modes, G.T, H)
         except RuntimeError:
             return None
-        f_modes = self.modes.T.T @ s.f[s.free]
-        rhs = solver.rhs(self._rhs_u, d[active] - self._d_fixed[active], f_modes)
+        f_all = s.f[s.free] + (Bf.T @ known if known is not None else 0.0)
+        rhs = solver.rhs(f_free, d[active] - self._d_fixed[active], self.modes.T.T @ f_all)
         uf, rigid_f, xa = solver.split(solver.solve(rhs), s.free.size)
         if not (np.all(np.isfinite(uf)) and np.all(np.isfinite(xa))):
             return None
@@ -308,8 +331,11 @@ class BasicSystem:
         u[s.free] = uf
         rigid = np.zeros(s.dofs.n_dofs)
         rigid[s.free] = rigid_f
-        x = np.zeros(self.n_links)
+        x = np.zeros(self.n_links) if known is None else known.copy()
         x[active] = xa
+        if follower is not None and np.any(follower):
+            rows = np.flatnonzero(follower)
+            x[rows] = follower[rows] * x[tan[rows - m]]
         return u, rigid, x
 
     def response_parts(self, d: np.ndarray, load: bool = True):
