@@ -134,8 +134,9 @@ def test_no_internal_error(data):
 @settings(max_examples=examples(150), **SETTINGS)
 @given(st.data())
 def test_bad_input_is_rejected(data):
-    """A deliberately broken model: io.loads raises ModelError (nothing else), and the
-    CLI answers exit 1 — never 3, never a result."""
+    """A deliberately broken model: io.loads raises ModelError (nothing else) and the
+    CLI answers exit 1; or, for valid-but-suspect geometry (a reversed normal, side A
+    on the wrong face), the CLI's outcome comes with a warning naming the mistake."""
     case = broken_case(data)
     try:
         load_text(case.text, "model.toml")
@@ -144,7 +145,7 @@ def test_bad_input_is_rejected(data):
         loaded = False
     # (any other exception propagates: a bug)
     rc, out, err, res = solve(case)
-    assert rc != 3, describe(case, rc, err)
+    assert "internal error" not in err, describe(case, rc, err)
     # a reversed normal and side A on the wrong face are valid input that is probably
     # not what was meant: they load, solve, and must say so in a warning (issue 9: "a
     # warning printed with the result, or an error, with what to do")
@@ -152,6 +153,9 @@ def test_bad_input_is_rejected(data):
                                     "points from side A into side B",
                                     "more than half the depth of the body"))
     assert (rc == 1 and not loaded) or (loaded and warned), describe(case, rc, err)
+    # a file that was refused never gives a result, and one that was not refused only
+    # because it is valid-but-suspect gives any documented outcome with its warning
+    assert loaded or rc == 1, describe(case, rc, err)
 
 
 @settings(max_examples=examples(150), **SETTINGS)

@@ -274,7 +274,7 @@ def _confirmed(prep: PreparedModel, first: ContactResult, max_steps, progress) -
     whichever path found it, so it is taken (with a note). A mechanism stands when the
     other algorithm also ends on one; when it ends otherwise, the mechanism stands only
     if its ray moves a body (a real free motion), else the verdict is "failed"."""
-    if first.status == "solved" or first.status == "max_steps":
+    if first.status == "solved":
         return first
     other = _run(prep, _other(first.algorithm), max_steps, progress)
     t = {k: first.timings.get(k, 0.0) + other.timings.get(k, 0.0) for k in ("lcp", "recovery")}
@@ -302,6 +302,15 @@ def _confirmed(prep: PreparedModel, first: ContactResult, max_steps, progress) -
                          f"mechanism (status {other.status!r}: {other.message}): a numerical "
                          "problem, not a mechanism.")
         return first
+    if other.status == "mechanism" and other.mechanism is not None and other.mechanism.moving:
+        # the first path failed; the other ends on a ray that moves a body freely
+        other.notes.append(f"the {first.algorithm!r} algorithm ended with status "
+                           f"{first.status!r} ({first.message}); the {other.algorithm!r} "
+                           "algorithm ends on a ray that moves a body freely, so that is "
+                           "the verdict")
+        other.timings.update(t)
+        other.confirmed_by = other.algorithm
+        return other
     first.message += (f" The {other.algorithm!r} algorithm did not solve it either (status "
                       f"{other.status!r}: {other.message})")
     return first

@@ -136,7 +136,7 @@ def test_near_is_not_an_edge_selection():
 def test_negative_friction_names_the_field_and_the_range():
     m = message(edit("friction = 0.5", "friction = -0.5"))
     assert m.startswith("model.toml: interfaces[0].friction: -0.5 is not a friction "
-                        "coefficient 0 <= f <= 1e+06")
+                        "coefficient 0 <= f <= 10000")
 
 
 def test_a_huge_friction_coefficient_is_refused_with_rough_suggested():

@@ -4,7 +4,7 @@ Unknowns ``z = (z_n, z_t⁺, z_t⁻)``: the gaps of all ``m`` pairs, then the sl
 and ``-t`` of the ``m_t`` pairs with a tangential link (Coulomb or Tresca; a frictionless
 pair has none, eq. 1). Complements ``w = (x_n, x_t⁺, x_t⁻)``: the normal forces and the
 friction reserves, ``x_t± = f x_n ± x_t`` (Coulomb, eq. 8; divided by ``max(1, f)``; a
-rough pair is Coulomb with f = 1e6) or ``r ± x_t`` (Tresca, limit force
+rough pair is Coulomb with f = 1e4) or ``r ± x_t`` (Tresca, limit force
 ``r``, eq. 2). With ``d = (z_n − g0, z_t⁺ − z_t⁻)`` and ``x = R d + R_F`` this is
 
     w = M z + q_load + q_fixed,
@@ -86,9 +86,10 @@ def _reserve_rows(pairs: Pairs):
     pairs, and the Tresca limits ``r``: the reserves ``f x_n ± x_t`` (Coulomb) divided by
     ``max(1, f)``, so a large coefficient gives rows of the size of the others (a
     positive factor on a row changes no solution and no pivot of the path: measured,
-    both algorithms solve a block on a block alike from f = 0.5 to 1e8; they fail at
-    1e12, and at the exact limit ``x_n ± 0``, whose rows tie with the normal row at
-    every step). A rough pair is Coulomb with f = 1e6. ``r ± x_t`` (Tresca)."""
+    both algorithms solve a block on a block alike up to f = 1e5, near tipping; they
+    fail from 1e6 there, and at the exact limit ``x_n ± 0``, whose rows tie with the
+    normal row at every step). A rough pair is Coulomb with f = 1e4 (ROUGH_FRICTION).
+    ``r ± x_t`` (Tresca)."""
     tan = pairs.tangential
     kind = pairs.kind[tan]
     f = pairs.friction[tan]

@@ -29,12 +29,13 @@ FRICTIONLESS, COULOMB, TRESCA, ROUGH = 0, 1, 2, 3
 KIND_NAMES = {FRICTIONLESS: "frictionless", COULOMB: "coulomb", TRESCA: "tresca",
               ROUGH: "rough"}
 #: the largest Coulomb coefficient accepted (the reserve rows are divided by f, so the
-#: LCP stays well scaled; both algorithms were checked to 1e8); "no slip" is
+#: LCP stays well scaled: measured, both algorithms solve a block on a block, pushed to
+#: just short of tipping, alike up to f = 1e5, and fail at 1e6); "no slip" is
 #: ``friction="rough"``
-MAX_FRICTION = 1.0e6
+MAX_FRICTION = 1.0e4
 #: a rough interface is Coulomb friction with this coefficient: a pressed pair cannot
-#: slip unless its shear exceeds a million times its normal force
-ROUGH_FRICTION = 1.0e6
+#: slip unless its shear exceeds ten thousand times its normal force
+ROUGH_FRICTION = 1.0e4
 
 
 @dataclass(frozen=True)
@@ -512,11 +513,22 @@ def without_fixed_pairs(pairs: Pairs, system) -> tuple[Pairs, list[str]]:
         x, y = pairs.coords[i]
         return f"the pair of {pairs.names[pairs.interface[i]]} at x = {x:.4g}, y = {y:.4g}"
 
+    # a node with one free direction (the other supported) facing a base or a fully
+    # supported node: its normal and friction links act on that one motion, so they are
+    # dependent (a roller on an inclined base); the support carries the tangential force
+    a = pairs.node_a
+    fa = fixed[nd[a, 0]].astype(int) + fixed[nd[a, 1]].astype(int)
+    b_held = held(pairs.node_b, np.ones((pairs.m, 2)))
+    one_way = (fa == 1) & b_held & ~tangent_fixed & ~normal_fixed
     notes = [f"{where(i)} is left out: its normal link joins supported nodes, so it can "
              "never open" for i in np.flatnonzero(normal_fixed)]
-    lose = tangent_fixed & ~normal_fixed & (pairs.kind != FRICTIONLESS)
+    lose = (tangent_fixed | one_way) & ~normal_fixed & (pairs.kind != FRICTIONLESS)
     notes += [f"{where(i)} has no friction link: its tangential motion is supported (e.g. "
-              "a node on a symmetry line)" for i in np.flatnonzero(lose)]
+              "a node on a symmetry line)" for i in np.flatnonzero(lose & tangent_fixed)]
+    notes += [f"{where(i)} has no friction link: its node can move in one direction only "
+              "(the other is supported), on which its normal and friction links would "
+              "both act; the support carries the tangential force there"
+              for i in np.flatnonzero(lose & one_way)]
     if normal_fixed.all():
         raise ModelError("every contact pair joins two supported nodes; nothing can change "
                          "in contact (check the supports and the interface sides)")

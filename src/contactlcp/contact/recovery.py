@@ -33,7 +33,7 @@ class PairTable:
     ``tau`` contact stresses (force / (tributary length × thickness); NaN at a pair
     without tributary length, e.g. a single-node side of a continuum), ``limit`` the
     friction limit force (f x_n or the Tresca limit; 0 for frictionless pairs; a rough
-    pair has f = 1e6).
+    pair has f = 1e4).
     """
 
     x_n: np.ndarray
@@ -126,7 +126,7 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     x_n = x[:m].copy()
     x_t = np.zeros(m)
     x_t[tan] = x[m:]
-    coulomb = (pairs.kind == COULOMB) | (pairs.kind == ROUGH)   # rough: f = 1e6
+    coulomb = (pairs.kind == COULOMB) | (pairs.kind == ROUGH)   # rough: f = 1e4
     limit = pairs.limit.copy()
     limit[coulomb] = pairs.friction[coulomb] * np.maximum(x_n[coulomb], 0.0)
     limit[pairs.kind == FRICTIONLESS] = 0.0
@@ -420,6 +420,11 @@ def mechanism(basic: BasicSystem, lcp: ContactLCP, ray_z: np.ndarray) -> Mechani
         motions[b.name] = (float(a), float(bb), float(theta))
         amplitude[b.name] = max(abs(a), abs(bb), abs(theta) * size)
     big = max(amplitude.values()) if amplitude else 0.0
+    # a ray whose dislocations cancel (z_t⁺ = z_t⁻ on a pair: d = 0) moves nothing; its
+    # "motion" is round-off, to be measured against the ray itself, not against the
+    # largest of those round-off amplitudes
+    if big <= 1e-6 * float(np.abs(ray_z).max(initial=0.0)):
+        big = np.inf
     moving = [n for n, a in amplitude.items() if a > 1e-6 * big]
     words = []
     for name in moving:
