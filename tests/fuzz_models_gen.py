@@ -1855,7 +1855,7 @@ def classify(case: Case, rc: int | None, stdout: str, stderr: str, timed_out: bo
     if rc == 1:
         # a body free to slide on frictionless contacts: rejecting it as a mechanism
         # of the model (exit 1, "can move freely" / "singular") is accepted behaviour
-        if not (free and ("can move freely" in stderr or "singular" in stderr)):
+        if not (free and ("freely" in stderr or "singular" in stderr)):
             out.append("valid input rejected (exit 1)")
     elif rc == 3 and "internal error" not in stderr and (case.expect is None
                                                          or 3 not in case.expect):

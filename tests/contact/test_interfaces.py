@@ -196,3 +196,17 @@ def test_an_infinite_gap_given_in_python_names_the_node():
     m.add(fem.continuum("b", fem.rectangle(0, 1, 0, 1, 2, 2), fem.Material(E=1e9, nu=0.2)))
     with pytest.raises(ModelError, match=r"gap inf at x = 0, y = 0 must be a finite"):
         cl.solve(m, [cl.Interface("i", "b", "bottom", gap=float("inf"))])
+
+
+def test_rollers_at_a_contact_on_an_incline_drop_the_dependent_friction_link():
+    """Both nodes of a pair on rollers (u fixed) on an inclined interface: the pair's
+    relative motion is v only, on which its normal and friction links would both act
+    (a singular basic system before; fuzz case "layer" 14). The friction link goes
+    with a note, and the model solves with every check passed."""
+    from contactlcp.io import load_model
+    from pathlib import Path
+    path = Path(__file__).parents[2] / "tools" / "fuzz_cases" / "roller_on_slope_rejected.toml"
+    res = load_model(path).solve()
+    assert res.status == "solved", res.message
+    assert res.checks_pass and res.checks["body equilibrium"] < 1e-12
+    assert any("can move in one direction only" in n for n in res.notes)

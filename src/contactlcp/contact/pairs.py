@@ -513,13 +513,16 @@ def without_fixed_pairs(pairs: Pairs, system) -> tuple[Pairs, list[str]]:
         x, y = pairs.coords[i]
         return f"the pair of {pairs.names[pairs.interface[i]]} at x = {x:.4g}, y = {y:.4g}"
 
-    # a node with one free direction (the other supported) facing a base or a fully
-    # supported node: its normal and friction links act on that one motion, so they are
-    # dependent (a roller on an inclined base); the support carries the tangential force
-    a = pairs.node_a
-    fa = fixed[nd[a, 0]].astype(int) + fixed[nd[a, 1]].astype(int)
-    b_held = held(pairs.node_b, np.ones((pairs.m, 2)))
-    one_way = (fa == 1) & b_held & ~tangent_fixed & ~normal_fixed
+    # a pair whose relative motion has one free direction only (the other supported at
+    # both nodes, or at the node facing a base): its normal and friction links act on
+    # that one motion, so they are dependent (rollers at a contact on an incline); the
+    # support carries the tangential force
+    a, b = pairs.node_a, pairs.node_b
+    has_b = b >= 0
+    bb = np.maximum(b, 0)
+    free_u = ~fixed[nd[a, 0]] | (has_b & ~fixed[nd[bb, 0]])   # relative motion in x
+    free_v = ~fixed[nd[a, 1]] | (has_b & ~fixed[nd[bb, 1]])   # and in y
+    one_way = (free_u ^ free_v) & ~tangent_fixed & ~normal_fixed
     notes = [f"{where(i)} is left out: its normal link joins supported nodes, so it can "
              "never open" for i in np.flatnonzero(normal_fixed)]
     lose = (tangent_fixed | one_way) & ~normal_fixed & (pairs.kind != FRICTIONLESS)
