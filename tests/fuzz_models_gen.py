@@ -1833,6 +1833,11 @@ def held_tangentially(case: Case) -> dict:
     return held
 
 
+#: the warnings of the tool that name suspect geometry (contact/pairs.py)
+SUSPECT_WARNINGS = ("faces away from side B", "points from side A into side B",
+                    "more than half the depth of the body")
+
+
 def classify(case: Case, rc: int | None, stdout: str, stderr: str, timed_out: bool,
              verification: list[str] | None) -> list[str]:
     """The failure classes of one run (empty: as it should be)."""
@@ -1846,9 +1851,13 @@ def classify(case: Case, rc: int | None, stdout: str, stderr: str, timed_out: bo
     if rc not in (0, 1, 2, 3):
         out.append(f"undocumented exit code {rc}")
     if case.broken:
-        if rc == 3:
+        # valid-but-suspect geometry (a reversed normal, side A on the wrong face) may
+        # load and solve if a warning names the mistake (issue 9: "a warning printed
+        # with the result, or an error")
+        warned = any(w in stdout for w in SUSPECT_WARNINGS)
+        if rc == 3 and not warned:
             out.append("exit 3 on bad input")
-        elif rc in (0, 2):
+        elif rc in (0, 2) and not warned:
             out.append(f"bad input accepted (exit {rc}): {case.broken}")
         return out
     free = [n for n, h in held_tangentially(case).items() if not h]

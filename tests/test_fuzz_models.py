@@ -54,8 +54,8 @@ from hypothesis import strategies as st
 from contactlcp import cli
 from contactlcp.errors import ModelError
 from contactlcp.io import loads as load_text
-from tests.fuzz_models_gen import (HypothesisChooser, case_from_header, generate,
-                                   held_tangentially, read_results, verify)
+from tests.fuzz_models_gen import (SUSPECT_WARNINGS, HypothesisChooser, case_from_header,
+                                   generate, held_tangentially, read_results, verify)
 
 ROOT = Path(__file__).resolve().parent.parent
 #: minimised reproducers of the campaign's failure classes (tools/fuzz_cases/*.toml)
@@ -149,9 +149,7 @@ def test_bad_input_is_rejected(data):
     # a reversed normal and side A on the wrong face are valid input that is probably
     # not what was meant: they load, solve, and must say so in a warning (issue 9: "a
     # warning printed with the result, or an error, with what to do")
-    warned = any(w in out for w in ("faces away from side B",
-                                    "points from side A into side B",
-                                    "more than half the depth of the body"))
+    warned = any(w in out for w in SUSPECT_WARNINGS)
     assert (rc == 1 and not loaded) or (loaded and warned), describe(case, rc, err)
     # a file that was refused never gives a result, and one that was not refused only
     # because it is valid-but-suspect gives any documented outcome with its warning
