@@ -74,3 +74,34 @@ def test_a_result_without_checks_does_not_pass_them():
     res = cl.solve(model)
     assert res.status == "mechanism"
     assert res.checks == {} and not res.checks_pass
+
+
+def pushed_stiff_on_soft(ratio: float) -> cl.ContactModel:
+    """The same two blocks without loads: the stiff upper block's top is moved by a
+    prescribed (1e-4, −1e-4) m into the soft one (the review's case A)."""
+    model = fem.Model()
+    model.add(fem.continuum("lower", fem.rectangle(-0.5, 2.5, -1.0, 0.0, 12, 4),
+                            fem.Material(E=30e9, nu=0.2), plane="strain"))
+    model.add(fem.continuum("upper", fem.rectangle(0.0, 2.0, 0.0, 1.0, 8, 4),
+                            fem.Material(E=30e9 * ratio, nu=0.2), plane="strain"))
+    model.fix("lower", "bottom", "uv")
+    model.fix("upper", "top", "uv", value=(1e-4, -1e-4))
+    top = fem.selection.nodes_in_box(model.body("lower"), xmin=0.0, xmax=2.0, ymin=-1e-9)
+    return cl.ContactModel(model, [cl.Interface("joint", "upper", "bottom", "lower", top,
+                                                friction=0.5)])
+
+
+@pytest.mark.parametrize("ratio", [1.0, 1e8, 1e12])
+def test_a_stiff_block_pushed_by_a_prescribed_displacement_balances(ratio):
+    """No loads: the reactions on the upper block's top must balance its pair forces.
+    Before the prescribed motion's rigid part was taken out of K u, the reactions were
+    off by 2e-5 at a ratio of 1e10 and 1e-3 at 1e12 (and the checks said ok)."""
+    res = cl.solve(pushed_stiff_on_soft(ratio))
+    assert res.status == "solved", res.message
+    dm = res.basic.system.dofs
+    nd = dm.node_dofs[dm.nodes("upper")]
+    r = res.solution.reactions
+    N, T = res.table.x_n.sum(), res.table.x_t.sum()
+    assert abs(r[nd[:, 1]].sum() + N) <= 1e-12 * N
+    assert abs(r[nd[:, 0]].sum() + T) <= 1e-12 * N
+    assert res.checks["body equilibrium"] <= 1e-12

@@ -16,7 +16,6 @@ import numpy as np
 from contactlcp.contact.formulation import ContactLCP
 from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA, Pairs
 from contactlcp.contact.stiffness import BasicSystem
-from contactlcp.fem import without_rigid_motion
 
 __all__ = ["PairTable", "recover", "Event", "events", "Mechanism", "mechanism"]
 
@@ -115,10 +114,10 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     if scheme is None:       # sliding undetermined (a body that slides on every pair)
         scheme = basic.scheme_response(active, d)
     if scheme is None:       # a part the scheme leaves free: the basic system's field
-        u, u_rigid, x_field = basic.response_parts(d)
+        u, u_def, x_field = basic.response_parts(d)
         x = x_lcp
     else:
-        u, u_rigid, x = scheme
+        u, u_def, x = scheme
         x_field = x_lcp
     delta = _relative_motion(pairs, dofmap, u)
     gap = pairs.g0 + np.einsum("ij,ij->i", delta, pairs.normal)
@@ -132,14 +131,13 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float)
     limit[pairs.kind == FRICTIONLESS] = 0.0
 
     # reactions at supports: K u − f − (contact forces on the structure), with K acting
-    # on u less each part's best-fitting rigid motion (K times a rigid motion is zero;
-    # in floating point it is round-off of a stiff body's stiffness times the motion)
+    # on the deformation alone (K times a rigid motion is zero; in floating point it is
+    # round-off of a stiff body's stiffness times the motion)
     contact = _pair_force_vector(pairs, dofmap, x_n, x_t, np.ones(m, bool))
-    u_def = without_rigid_motion(system, u)
     r_all = system.K @ u_def - system.f - contact
     reactions = np.zeros(dofmap.n_dofs)
     reactions[system.fixed] = r_all[system.fixed]
-    scales = Scales.of(system, reactions, u, u - u_rigid, pairs)
+    scales = Scales.of(system, reactions, u, u_def, pairs)
     fscale, dscale = scales.force, scales.displacement
     # open: separated, or touching without any normal force (the pair carries nothing)
     is_open = (gap / dscale > x_n / fscale) | (x_n <= 1e-12 * fscale)

@@ -29,6 +29,7 @@ import scipy.linalg as la
 
 from contactlcp.errors import ModelError
 from contactlcp.fem import LinearSystem, describe_motions, rigid_motions
+from contactlcp.fem.solve import _components as components
 from contactlcp.contact.pairs import Pairs
 
 __all__ = ["BasicSystem", "FloatingModes", "SaddleSolver", "link_operator", "basic_system"]
@@ -200,11 +201,49 @@ class SaddleSolver:
         return np.concatenate([top, d])
 
     def split(self, sol: np.ndarray, nf: int):
-        """``(u_free, u_rigid_free, x)`` from a solution vector."""
+        """``(deformation_free, rigid_free, x)`` from a solution vector: the free DOFs'
+        displacement is their sum."""
         u = np.zeros(nf)
         u[self.modes.kept] = sol[:self.n_u]
         rigid = self.modes.T @ sol[self.n_u:self.n_u + self.n_r]
-        return u + rigid, rigid, -sol[self.n_u + self.n_r:]
+        return u, rigid, -sol[self.n_u + self.n_r:]
+
+
+def prescribed_rigid_motion(system: LinearSystem) -> np.ndarray:
+    """The rigid motion (all DOFs) of each connected part that best fits its prescribed
+    displacements (least squares over its supported DOFs; zero on parts with none)."""
+    dm = system.dofs
+    out = np.zeros(dm.n_dofs)
+    if not system.fixed.size or not np.any(system.values):
+        return out
+    value = np.zeros(dm.n_dofs)
+    value[system.fixed] = system.values
+    is_fixed = np.zeros(dm.n_dofs, bool)
+    is_fixed[system.fixed] = True
+    label = components(system)
+    nd = dm.node_dofs
+    for part in range(label.max() + 1):
+        nodes = np.flatnonzero(label == part)
+        d = nd[nodes]
+        X = dm.coords[nodes]
+        c = X.mean(axis=0)
+        x, y = (X - c).T
+        rows, rhs = [], []
+        for k, coef in ((0, lambda i: [1.0, 0.0, -y[i]]), (1, lambda i: [0.0, 1.0, x[i]]),
+                        (2, lambda i: [0.0, 0.0, 1.0])):
+            dofs = d[:, k]
+            sel = np.flatnonzero((dofs >= 0) & is_fixed[np.maximum(dofs, 0)])
+            rows += [coef(i) for i in sel]
+            rhs += list(value[dofs[sel]])
+        if not rows or not np.any(rhs):
+            continue
+        abc = np.linalg.lstsq(np.array(rows), np.array(rhs), rcond=None)[0]
+        a, b, th = abc
+        out[d[:, 0]] = a - th * y
+        out[d[:, 1]] = b + th * x
+        rot = d[:, 2] >= 0
+        out[d[rot, 2]] = th
+    return out
 
 
 def _diagonal_scaling(K_kk, G_k, H_k, GT, HT):
@@ -271,6 +310,25 @@ class BasicSystem:
     _solver: SaddleSolver = field(repr=False)
     _rhs_u: np.ndarray = field(repr=False)
     _d_fixed: np.ndarray = field(repr=False)
+    #: the rigid motion of each supported part that fits its prescribed displacements
+    #: (all DOFs), and the prescribed values less it: the solve is for the rest
+    _shift: np.ndarray = field(repr=False, default=None)
+    _values: np.ndarray = field(repr=False, default=None)
+
+    def _assemble_u(self, def_free, rigid_free, load: bool):
+        """``(u, u_def)``: all DOFs, and the deformation alone (no rigid motion: neither
+        the parts' floating modes nor the fitted prescribed motion), each computed
+        without subtracting one large number from another."""
+        s = self.system
+        u_def = np.zeros(s.dofs.n_dofs)
+        if load:
+            u_def[s.fixed] = self._values
+        u_def[s.free] = def_free
+        u = u_def.copy()
+        u[s.free] += rigid_free
+        if load:
+            u += self._shift
+        return u, u_def
 
     @property
     def n_links(self) -> int:
@@ -284,7 +342,7 @@ class BasicSystem:
 
     def scheme_response(self, active: np.ndarray, d: np.ndarray,
                         follower: np.ndarray | None = None, known: np.ndarray | None = None):
-        """``(u, u_rigid, x)`` of the working scheme in which only the links ``active``
+        """``(u, u_def, x)`` of the working scheme in which only the links ``active``
         (a boolean mask over the links) are held, with dislocations ``d`` on them and
         the external loads; the other links carry no force, or a known one. None when
         that scheme is singular (a part it leaves free).
@@ -326,33 +384,25 @@ class BasicSystem:
         uf, rigid_f, xa = solver.split(solver.solve(rhs), s.free.size)
         if not (np.all(np.isfinite(uf)) and np.all(np.isfinite(xa))):
             return None
-        u = np.zeros(s.dofs.n_dofs)
-        u[s.fixed] = s.values
-        u[s.free] = uf
-        rigid = np.zeros(s.dofs.n_dofs)
-        rigid[s.free] = rigid_f
+        u, u_def = self._assemble_u(uf, rigid_f, True)
         x = np.zeros(self.n_links) if known is None else known.copy()
         x[active] = xa
         if follower is not None and np.any(follower):
             rows = np.flatnonzero(follower)
             x[rows] = follower[rows] * x[tan[rows - m]]
-        return u, rigid, x
+        return u, u_def, x
 
     def response_parts(self, d: np.ndarray, load: bool = True):
-        """``(u, u_rigid, x)``: as :meth:`response`, with the rigid-motion part of ``u``
-        (zero outside the parts held only by contact) apart, for ``K u`` without it."""
+        """``(u, u_def, x)``: as :meth:`response`, with the deformation alone (``u`` less
+        every rigid motion: the floating modes and the fitted prescribed motion), for
+        ``K u`` without the round-off of ``K`` times a rigid motion."""
         s = self.system
         rhs = self._solver.rhs(self._rhs_u if load else None,
                                d - (self._d_fixed if load else 0.0),
                                self.modes.T.T @ s.f[s.free] if load else None)
         uf, rigid_f, x = self._solver.split(self._solver.solve(rhs), s.free.size)
-        u = np.zeros(s.dofs.n_dofs)
-        if load:
-            u[s.fixed] = s.values
-        u[s.free] = uf
-        rigid = np.zeros(s.dofs.n_dofs)
-        rigid[s.free] = rigid_f
-        return u, rigid, x
+        u, u_def = self._assemble_u(uf, rigid_f, load)
+        return u, u_def, x
 
 
 def _free_with_links(system: LinearSystem, B: sp.csr_matrix, motion) -> np.ndarray:
@@ -435,10 +485,17 @@ def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
     K = system.K
     Kff = K[free][:, free]
     Bf = B[:, free]
+    # prescribed displacements: the rigid motion of each part that fits them is taken
+    # out (K times it is zero), so that K meets only what is left of them. A stiff
+    # block pushed by a prescribed translation otherwise gives K_stiff × u round-off in
+    # every force (2e-5 of the reactions at a modulus ratio of 1e10)
+    shift = prescribed_rigid_motion(system)
+    values = system.values - shift[fixed]
     # the load on the free DOFs; for the modes only f itself counts, since
     # Tᵀ K_free,fixed = 0 (a free mode does not strain the supported DOFs)
-    rhs_u = system.f[free] - K[free][:, fixed] @ system.values
-    d_fixed = B[:, fixed] @ system.values  # dislocation caused by prescribed displacements
+    rhs_u = system.f[free] - K[free][:, fixed] @ values
+    # dislocation caused by the prescribed displacements (and their rigid part)
+    d_fixed = B[:, fixed] @ values + B @ shift
     nl = B.shape[0]
     modes = FloatingModes(system)
     try:
@@ -472,4 +529,4 @@ def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
     R_F = solver.split(solver.solve(rhs_f), nf)[2]
     if not (np.all(np.isfinite(R)) and np.all(np.isfinite(R_F))):
         raise ModelError(_saddle_failure(system, pairs, B))
-    return BasicSystem(system, pairs, B, R, R_F, modes, solver, rhs_u, d_fixed)
+    return BasicSystem(system, pairs, B, R, R_F, modes, solver, rhs_u, d_fixed, shift, values)

@@ -105,36 +105,6 @@ def _components(system: LinearSystem) -> np.ndarray:
     return connected_components(A, directed=False)[1]
 
 
-def without_rigid_motion(system: LinearSystem, u: np.ndarray) -> np.ndarray:
-    """``u`` less, on every connected part, the rigid motion that fits it best (least
-    squares over the part's nodes; rotation DOFs of beams turned with it).
-
-    ``K`` annihilates rigid motions exactly, so ``K u`` equals ``K`` times the result
-    analytically; in floating point the result's product is far more accurate when a
-    stiff part moves as a whole (a supported block pushed by a prescribed
-    displacement: ``K`` times that translation is round-off of ``E_stiff × u``)."""
-    dm = system.dofs
-    label = _components(system)
-    nd = dm.node_dofs
-    out = u.copy()
-    for part in range(label.max() + 1 if len(label) else 0):
-        nodes = np.flatnonzero(label == part)
-        if nodes.size < 2:
-            continue
-        X = dm.coords[nodes]
-        c = X.mean(axis=0)
-        x, y = (X - c).T
-        d = nd[nodes]
-        U = np.column_stack([u[d[:, 0]], u[d[:, 1]]])
-        a, b = U.mean(axis=0)
-        theta = float(np.sum(x * U[:, 1] - y * U[:, 0]) / max(np.sum(x * x + y * y), 1e-300))
-        out[d[:, 0]] -= a - theta * y
-        out[d[:, 1]] -= b + theta * x
-        rot = d[:, 2] >= 0
-        out[d[rot, 2]] -= theta
-    return out
-
-
 def describe_motions(basis: np.ndarray, centre: np.ndarray, scale: float) -> tuple[str, ...]:
     """Words for the rigid motions spanned by ``basis (k, 3)`` (rows ``(a, b, c)``:
     displacement ``(a − c (y − y₀)/scale, b + c (x − x₀)/scale)``), e.g. "translation in x"."""
