@@ -193,7 +193,7 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
     basic = basic_system(system, pairs)
     lcp = contact_lcp(basic.R, basic.R_F, pairs)
     timings["contact stiffness"] = time.perf_counter() - t1
-    warnings = list(pairs.warnings) + model_warnings(system, pairs)
+    warnings = list(pairs.warnings) + model_warnings(system)
     return PreparedModel(fem_model, interfaces, system, pairs, basic, lcp, notes, warnings,
                          timings, all_pairs)
 

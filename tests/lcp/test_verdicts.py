@@ -77,7 +77,7 @@ def test_lcp_error_measures_a_wrong_solution():
 
 
 def test_a_ray_is_checked_on_the_given_data():
-    from contactlcp.lcp.lemke import _ray_error
+    from contactlcp.lcp.verdicts import ray_error as _ray_error
     from contactlcp.lcp.result import Ray
     # w = M z + q with M = [[0, -1], [1, 0]] (PSD) and q = (-1, -1) is infeasible
     M = np.array([[0.0, -1.0], [1.0, 0.0]])

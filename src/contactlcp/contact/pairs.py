@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
+from contactlcp.contact.sanity import side_warnings
 from contactlcp.errors import ModelError
 from contactlcp.fem import selection
 
@@ -340,8 +341,7 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
             if eb.size == 0:
                 raise ModelError(f"interface {iface.name!r}: side B of body {B.name!r} has no "
                                  "boundary edges to take the normal from; give normal = (nx, ny)")
-            nb_out, nb_norm, _ = _edge_normals_at(B, lb, eb)
-            bad = nb_norm == 0
+            bad = nb_norm == 0       # nb_out, nb_norm from above (eb is not empty)
             if bad.any():
                 raise ModelError(f"interface {iface.name!r}: node {lb[bad][0]} of side B "
                                  f"(body {B.name!r}) is on no edge of the side; give "
@@ -411,7 +411,7 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
         raise ModelError(f"interface {iface.name!r}: node {la[i]} of side A (body {A.name!r}) "
                          "lies on no edge of the side, so it has no tributary length for the "
                          "Tresca limit; give side nodes that form a contiguous surface")
-    warnings = _side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom)
+    warnings = side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom)
     return dict(
         warnings=warnings,
         node_a=dofmap.nodes(A.name, la), node_b=np.asarray(nb), normal=n, tangent=t, g0=g,
@@ -420,44 +420,6 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
         limit=limit, length=trib, thickness=np.full(m, float(thick)),
         interface=np.full(m, index), local_a=la, coords=xa,
     ), unmatched
-
-
-def _side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom) -> list[str]:
-    """Likely mistakes on one interface (valid input, probably not what was meant)."""
-    out = []
-    where = f"interface {iface.name!r}"
-    if na_out is not None and np.all(na_norm > 0) and user_n is None:
-        # side A's outward normal should face side B, i.e. point along −n (with a given
-        # normal, the check of the normal below says what is wrong)
-        facing = np.einsum("ij,ij->i", na_out / na_norm[:, None], n)
-        if np.mean(facing) > 0.5:
-            out.append(
-                f"{where}: side A (body {A.name!r}) faces away from side B: its outward "
-                f"normal points along the contact normal ({n[0, 0]:.3g}, {n[0, 1]:.3g}), "
-                "so body A lies between its contact nodes and side B. Side A is probably "
-                "the wrong face of the body (its top instead of its bottom?)")
-    if user_n is not None:
-        # the given normal against the geometry: B's outward normal, or A's inward one
-        geom = nb_geom if nb_geom is not None else (
-            -na_out / na_norm[:, None] if na_out is not None and np.all(na_norm > 0) else None)
-        if geom is not None and np.all(np.isfinite(geom)):
-            if np.mean(geom @ user_n) < -0.5:
-                out.append(
-                    f"{where}: the given normal ({user_n[0]:.3g}, {user_n[1]:.3g}) points "
-                    "from side A into side B, against the geometry of the surfaces; the "
-                    "contact normal points from side B into side A (e.g. normal = [0, 1] for "
-                    "a body A resting on B). A reversed normal makes the contact pull "
-                    "instead of push, and the model a mechanism")
-    if g.size and np.any(g > 0):
-        extent = float(np.ptp(A.mesh.nodes @ n.mean(axis=0))) if A.mesh.n_nodes > 1 else 0.0
-        i = int(np.argmax(g))
-        if extent > 0 and g[i] > 0.5 * extent:
-            out.append(
-                f"{where}: the initial gap at node {la[i]} of body {A.name!r} "
-                f"({xa[i, 0]:.4g}, {xa[i, 1]:.4g}) is {g[i]:.4g}, more than half the depth of "
-                f"the body itself ({extent:.4g}) along the normal: the two sides are far "
-                "apart. Check the sides (side A on the face that touches side B) and the gap")
-    return out
 
 
 def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:

@@ -5,9 +5,8 @@ face of a body (the block "falls" through its own height to close a "gap"), Youn
 modulus in MPa while the loads are in N (metres of displacement in a model a few metres
 across), a reversed interface normal, gravity on bodies without density. None of these
 is an error (each can be meant), so each is a warning: it names the interface or body,
-says what looks wrong and what to check. The pair warnings come from
-:func:`contactlcp.contact.pairs.build_pairs` (which has the surface normals at hand);
-the others are here.
+says what looks wrong and what to check. :func:`side_warnings` is called by
+:func:`contactlcp.contact.pairs.build_pairs`, which has the surface normals at hand.
 """
 
 from __future__ import annotations
@@ -17,14 +16,57 @@ import numpy as np
 from contactlcp.fem import Gravity
 from contactlcp.fem.loads import combination
 
-__all__ = ["model_warnings", "result_warnings", "largest_displacement", "SMALL_DISPLACEMENT"]
+__all__ = ["side_warnings", "model_warnings", "result_warnings", "largest_displacement",
+           "SMALL_DISPLACEMENT"]
 
 #: the largest displacement, as a fraction of the model size, that small-displacement
 #: theory (which the method assumes) is taken to cover before a warning
 SMALL_DISPLACEMENT = 0.05
 
 
-def model_warnings(system, pairs) -> list[str]:
+def side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom) -> list[str]:
+    """Likely mistakes on one interface (valid input, probably not what was meant), from
+    the geometry :func:`contactlcp.contact.pairs.build_pairs` has at hand: side A's
+    outward normals ``na_out`` (norms ``na_norm``; None for a frame), the pair normals
+    ``n``, the initial gaps ``g``, the given normal ``user_n`` and side B's geometric
+    normal at each pair ``nb_geom`` (None for a rigid base)."""
+    out = []
+    where = f"interface {iface.name!r}"
+    if na_out is not None and np.all(na_norm > 0) and user_n is None:
+        # side A's outward normal should face side B, i.e. point along −n (with a given
+        # normal, the check of the normal below says what is wrong)
+        facing = np.einsum("ij,ij->i", na_out / na_norm[:, None], n)
+        if np.mean(facing) > 0.5:
+            out.append(
+                f"{where}: side A (body {A.name!r}) faces away from side B: its outward "
+                f"normal points along the contact normal ({n[0, 0]:.3g}, {n[0, 1]:.3g}), "
+                "so body A lies between its contact nodes and side B. Side A is probably "
+                "the wrong face of the body (its top instead of its bottom?)")
+    if user_n is not None:
+        # the given normal against the geometry: B's outward normal, or A's inward one
+        geom = nb_geom if nb_geom is not None else (
+            -na_out / na_norm[:, None] if na_out is not None and np.all(na_norm > 0) else None)
+        if geom is not None and np.all(np.isfinite(geom)):
+            if np.mean(geom @ user_n) < -0.5:
+                out.append(
+                    f"{where}: the given normal ({user_n[0]:.3g}, {user_n[1]:.3g}) points "
+                    "from side A into side B, against the geometry of the surfaces; the "
+                    "contact normal points from side B into side A (e.g. normal = [0, 1] for "
+                    "a body A resting on B). A reversed normal makes the contact pull "
+                    "instead of push, and the model a mechanism")
+    if g.size and np.any(g > 0):
+        extent = float(np.ptp(A.mesh.nodes @ n.mean(axis=0))) if A.mesh.n_nodes > 1 else 0.0
+        i = int(np.argmax(g))
+        if extent > 0 and g[i] > 0.5 * extent:
+            out.append(
+                f"{where}: the initial gap at node {la[i]} of body {A.name!r} "
+                f"({xa[i, 0]:.4g}, {xa[i, 1]:.4g}) is {g[i]:.4g}, more than half the depth of "
+                f"the body itself ({extent:.4g}) along the normal: the two sides are far "
+                "apart. Check the sides (side A on the face that touches side B) and the gap")
+    return out
+
+
+def model_warnings(system) -> list[str]:
     """Warnings on the assembled model: gravity on bodies that have no density."""
     model = system.model
     out = []

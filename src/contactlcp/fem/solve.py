@@ -90,7 +90,7 @@ class RigidMotion:
                 "add supports (Model.fix) that hold it")
 
 
-def _components(system: LinearSystem) -> np.ndarray:
+def part_labels(system: LinearSystem) -> np.ndarray:
     """Connected-part label of every global node (elements connect their nodes)."""
     dm = system.dofs
     rows, cols = [], []
@@ -143,7 +143,7 @@ def rigid_motions(system: LinearSystem) -> list[RigidMotion]:
     are not found here; the factorization in :func:`solve_linear` reports them.
     """
     dm = system.dofs
-    label = _components(system)
+    label = part_labels(system)
     fixed = np.zeros(dm.n_dofs, bool)
     fixed[system.fixed] = True
     nd = dm.node_dofs

@@ -5,7 +5,8 @@
     res = load_path(M, q_load, q_fixed=None)    # increasing load, λ from 0 to 1
 """
 
-from contactlcp.lcp.lemke import lcp_error, lemke, load_path
+from contactlcp.lcp.lemke import lemke, load_path
+from contactlcp.lcp.verdicts import lcp_error
 from contactlcp.lcp.result import LCPResult, Ray, Step, Tolerances
 
 __all__ = ["lemke", "load_path", "lcp_error", "LCPResult", "Ray", "Step", "Tolerances"]

@@ -68,8 +68,9 @@ from contactlcp.lcp.result import (
     Step,
     Tolerances,
 )
+from contactlcp.lcp.verdicts import confirmed, verified
 
-__all__ = ["lemke", "load_path", "lcp_error"]
+__all__ = ["lemke", "load_path"]
 
 
 # --------------------------------------------------------------------------- inputs
@@ -598,80 +599,6 @@ def _ray_of(path: _Path, entering: int, d: np.ndarray) -> Ray:
                parameter=float(dx[2 * n]))
 
 
-# ---------------------------------------------------------------- verdicts confirmed
-#: a "solved" result must satisfy the LCP on the caller's own ``M`` and ``q`` to this,
-#: relative (see :func:`lcp_error`); a ray's direction likewise
-VERIFY = 1e-8
-#: the tolerances of the confirming second run after a ray
-TIGHT = Tolerances(zero=1e-14, pivot=1e-14, lex=1e-14)
-
-
-def lcp_error(M: np.ndarray, q: np.ndarray, z: np.ndarray) -> float:
-    """Relative error of ``z`` as a solution of ``w = M z + q ≥ 0, z ≥ 0, wᵀz = 0`` on
-    the given data: the largest of the negative parts of ``z`` and ``w`` and of
-    ``min(z, w)``, each against its scale (``w``: ``max(max|q|, max |M||z|)``, the size
-    of the terms whose round-off it carries; ``z``: ``max(max|z|, max|q| / max|M|)``)."""
-    w = M @ z + q
-    sM = float(np.abs(M).max(initial=0.0))
-    ws = max(float(np.abs(q).max(initial=0.0)), float((np.abs(M) @ np.abs(z)).max(initial=0.0)),
-             1e-300)
-    zs = max(float(np.abs(z).max(initial=0.0)), ws / sM if sM > 0 else 0.0, 1e-300)
-    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(w))):
-        return np.inf
-    return float(max(max(0.0, -z.min(initial=0.0)) / zs, max(0.0, -w.min(initial=0.0)) / ws,
-                     np.abs(np.minimum(z / zs, w / ws)).max(initial=0.0)))
-
-
-def _ray_error(M: np.ndarray, c: np.ndarray, ray: Ray) -> float:
-    """Relative error of a ray's direction on the given data: ``dz ≥ 0``, the basic
-    ``w`` along it ``≥ 0``, and ``dw = M dz + c dp``."""
-    dz, dw, dp = ray.z, ray.w, ray.parameter
-    scale = max(float((np.abs(M) @ np.abs(dz)).max(initial=0.0))
-                + float(np.abs(c).max(initial=0.0)) * abs(dp), 1e-300)
-    zs = max(float(np.abs(dz).max(initial=0.0)), 1e-300)
-    recomputed = M @ dz + c * dp
-    return float(max(max(0.0, -dz.min(initial=0.0)) / zs,
-                     max(0.0, -dw.min(initial=0.0)) / scale,
-                     np.abs(recomputed - dw).max(initial=0.0) / scale))
-
-
-def _verified(res: LCPResult, M, q, c) -> LCPResult:
-    """A "solved" that does not solve the caller's problem, or a ray whose direction
-    does not hold on it, is a numerical failure: the data are numerically singular."""
-    if res.status == SOLVED:
-        err = lcp_error(M, q, res.z)
-        if not err <= VERIFY:
-            res.status = NUMERICAL
-            res.message = (f"The path ended, but its z does not solve the LCP on the given "
-                           f"data (relative error {err:.2e} > {VERIFY:.0e}): the problem is "
-                           "numerically singular or too ill-conditioned for its tolerances.")
-    elif res.status == RAY and res.ray is not None:
-        err = _ray_error(M, c, res.ray)
-        if not err <= VERIFY:
-            res.status = NUMERICAL
-            res.message = (f"The path ended on a ray whose direction does not hold on the "
-                           f"given data (relative error {err:.2e}): a numerical failure, "
-                           "not a proof that no solution exists.")
-    return res
-
-
-def _confirmed(attempt, tol: Tolerances) -> LCPResult:
-    """Run ``attempt(tol)``; a ray or a numerical failure is run once more with tight
-    tolerances, and a solution found then (verified on the data) is taken: a pivot
-    below the default tolerance can be real in an ill-conditioned problem (an SPD
-    problem of condition 5e11 ended on a "ray" although it always has a solution)."""
-    res = attempt(tol)
-    if res.status in (RAY, NUMERICAL) and tol != TIGHT:
-        again = attempt(TIGHT)
-        if again.status == SOLVED:
-            again.message += (f" (A first run with the default tolerances ended with status "
-                              f"{res.status!r}; this one used tolerances of 1e-14.)")
-            return again
-        if res.status == NUMERICAL and again.status == RAY:
-            return again
-    return res
-
-
 # --------------------------------------------------------------------------- public
 def lemke(M, q, covering="ones", *, max_steps: int | None = None,
           tolerances: Tolerances | None = None, keep_states: bool = False,
@@ -728,10 +655,10 @@ def lemke(M, q, covering="ones", *, max_steps: int | None = None,
         path = _Path(Ms, qs, -c, "p", t, 1.0, 1.0 / scale_c, refactor_every)
         path.p_unit = sq
         path.progress = progress
-        return _verified(_unscale(_lemke_on(path, Ms, qs, c, max_steps, keep_states),
+        return verified(_unscale(_lemke_on(path, Ms, qs, c, max_steps, keep_states),
                                   sq / sM, sq, sq), M, q, c)
 
-    return _confirmed(attempt, tol)
+    return confirmed(attempt, tol)
 
 
 def _lemke_on(path: _Path, M, q, c, max_steps, keep_states) -> LCPResult:
@@ -859,9 +786,9 @@ def load_path(M, q_load, q_fixed=None, *, z_start=None, max_steps: int | None = 
                                 keep_states, refactor_every, progress)
         res = _unscale(res, sq / sM, sq, 1.0)
         lam = 1.0 if res.load_factor is None else res.load_factor
-        return _verified(res, M, q_fixed + lam * q_load, -q_load)
+        return verified(res, M, q_fixed + lam * q_load, -q_load)
 
-    return _confirmed(attempt, tol)
+    return confirmed(attempt, tol)
 
 
 def _load_path_scaled(M, q_load, q_fixed, z_start, tol, max_steps, keep_states,
@@ -877,7 +804,7 @@ def _load_path_scaled(M, q_load, q_fixed, z_start, tol, max_steps, keep_states,
     if z_start is not None:
         z0 = z_start
         w0 = M @ z0 + q_fixed
-        ztol, wtol = path.var_tol[n], path.var_tol[0]
+        ztol = path.var_tol[n]
         # judged with the default tolerance (not a confirming run's tight one) against
         # the size of the terms of M z0 + q_fixed: in a contact LCP w0 is R g0 − R g0,
         # zero up to round-off of R g0, which can exceed max|q| many times (large gaps)
