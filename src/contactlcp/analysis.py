@@ -23,16 +23,11 @@ from contactlcp.contact.recovery import (Event, Mechanism, PairTable, events, me
 from contactlcp.contact.sanity import model_warnings, result_warnings
 from contactlcp.contact.stiffness import BasicSystem, basic_system
 from contactlcp.errors import ModelError
-from contactlcp.lcp import LCPResult, lemke, load_path
+from contactlcp.algorithms import ALGORITHMS, algorithm as registered
+from contactlcp.lcp import LCPResult, Status
 
 __all__ = ["ContactModel", "ContactResult", "PreparedModel", "prepare", "solve", "ALGORITHMS",
            "CHECK_LIMITS"]
-
-#: algorithm name -> what it is
-ALGORITHMS = {
-    "compression": "artificial pre-compression (Lemke, covering 1 on normal links)",
-    "load": "increasing load (the load factor grows from 0 to 1)",
-}
 
 #: a result passes its checks when every check is at most this (relative values). They
 #: are checks of the reported result itself (the final working scheme solved in the
@@ -203,17 +198,13 @@ def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactRes
     timings = dict(prep.timings)
     lcp, basic, pairs = prep.lcp, prep.basic, prep.pairs
     t2 = time.perf_counter()
-    if algorithm == "compression":
-        res = lemke(lcp.M, lcp.q, covering=lcp.covering,
-                    max_steps=max_steps, progress=progress)
-    else:
-        res = load_path(lcp.M, lcp.q_load, lcp.q_fixed, z_start=lcp.z_start,
-                        max_steps=max_steps, progress=progress)
+    alg = registered(algorithm)
+    res = alg.run(lcp, max_steps=max_steps, progress=progress)
     t3 = time.perf_counter()
     timings["lcp"] = t3 - t2
     out = ContactResult(status="solved", message="", algorithm=algorithm, steps=res.steps,
                         pairs=pairs, lcp=lcp, lcp_result=res, basic=basic,
-                        events=events(res.history, lcp, algorithm),
+                        events=events(res.history, lcp, alg.parameter, alg.starts_open),
                         load_factor=res.load_factor, timings=timings,
                         notes=list(prep.notes), warnings=list(prep.warnings))
     if res.success:
@@ -221,7 +212,7 @@ def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactRes
         out.table, out.checks = table, checks
         out.solution = fem.Solution(u, reactions, basic.system)
         counts = table.counts()
-        out.message = (f"Solved in {res.steps} steps ({ALGORITHMS[algorithm]}): "
+        out.message = (f"Solved in {res.steps} steps ({alg.description}): "
                        f"{counts['stick']} pairs stick, {counts['slip']} slip, "
                        f"{counts['open']} are open.")
         if not out.checks_pass:
@@ -232,28 +223,31 @@ def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactRes
             out.message = (f"The LCP path ended after {res.steps} steps, but the result fails "
                            f"its checks ({', '.join(bad)}): numerical trouble, not a "
                            "solution.")
-    elif res.status == "ray" and res.ray is None:       # no direction to read
+    elif res.status == Status.RAY and res.ray is None:       # no direction to read
         out.status = "failed"
         out.message = "The LCP ended on a ray without a direction: " + res.message
-    elif res.status == "ray":
+    elif res.status == Status.RAY:
         mech = mechanism(basic, lcp, res.ray.z)
         out.status, out.mechanism = "mechanism", mech
         names = ", ".join(pairs.describe(i) for i in mech.pairs[:6])
         if mech.pairs.size > 6:
             names += f" and {mech.pairs.size - 6} more"
-        if algorithm == "load":
+        if alg.load_factor:
             where = f" at load factor {res.load_factor:.4g}"
             if res.load_factor == 0.0:
                 where += (" (all loads grow in proportion, so their ratio is the same at "
                           "every load factor: it moves from the first increment)")
         else:
-            where = f" (the pre-compression could not be reduced below p = {res.parameter:.4g})"
+            where = (f" (the {alg.parameter} could not be reduced below "
+                     f"{alg.symbol} = {res.parameter:.4g})")
         out.message = (f"The loads cannot be carried through the contacts{where}: "
                        f"{mech.description}; pairs involved: {names or 'none'}.")
-    elif res.status == "returned":
+    elif res.status == Status.RETURNED:
         out.status = "failed"
-        out.message = "The increasing-load path turned back to zero load: " + res.message
-    elif res.status == "max_steps":
+        out.message = (f"The path turned back to {alg.parameter} 0 (no continuation to full "
+                       "load along it; the contact problem may have several solutions): "
+                       + res.message)
+    elif res.status == Status.MAX_STEPS:
         out.status = "max_steps"
         out.message = res.message
     else:
@@ -265,7 +259,8 @@ def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactRes
 
 
 def _other(algorithm: str) -> str:
-    return "load" if algorithm == "compression" else "compression"
+    """The algorithm that confirms a verdict of ``algorithm``: the first other one."""
+    return next(name for name in ALGORITHMS if name != algorithm)
 
 
 def _confirmed(prep: PreparedModel, first: ContactResult, max_steps, progress) -> ContactResult:
@@ -329,7 +324,7 @@ def solve(model: ContactModel | fem.Model | PreparedModel,
     :func:`_confirmed`). ``progress(steps, parameter)`` is called after every LCP step
     (see :func:`contactlcp.lcp.lemke`), e.g. for a progress display."""
     if algorithm not in ALGORITHMS:
-        raise ModelError(f"algorithm = {algorithm!r}: expected one of {sorted(ALGORITHMS)}")
+        raise ModelError(f"algorithm = {algorithm!r}: expected one of {list(ALGORITHMS)}")
     prep = model if isinstance(model, PreparedModel) else prepare(model, interfaces, case=case)
     result = _run(prep, algorithm, max_steps, progress)
     if confirm:

@@ -104,14 +104,14 @@ def cmd_demo(args: argparse.Namespace) -> int:
           "nu = 0.27, f = 0.19,")
     print("  1e5 kN horizontal force at the top of the left plate (units N, m, Pa)\n")
     results = {}
-    for algorithm in ("compression", "load"):
+    for algorithm in ALGORITHMS:
         t0 = time.perf_counter()
         res = solve(model, algorithm=algorithm)
         dt = time.perf_counter() - t0
         results[algorithm] = (res, dt)
         _print_result(res, dt)
         print()
-    (a, _), (b, _) = results["compression"], results["load"]
+    (a, _), (b, _) = (results[name] for name in list(ALGORITHMS)[:2])
     if a.success and b.success:
         scale = np.abs(a.table.x_n).max()
         same = list(a.table.state) == list(b.table.state)
@@ -136,8 +136,9 @@ class _ProgressDisplay:
     interactive terminal outside CI. It never writes to a pipe or a log."""
 
     def __init__(self, algorithm: str, delay: float | None = None):
-        self.load = algorithm == "load"
-        self.what = "load factor" if self.load else "pre-compression p"
+        alg = ALGORITHMS[algorithm]
+        self.load = alg.load_factor
+        self.what = alg.parameter
         self.enabled = _interactive()
         self.delay = PROGRESS_DELAY if delay is None else delay
         self.start = time.perf_counter()

@@ -1,10 +1,12 @@
 """Initial gaps: a block that must close a gap before it touches (checked by hand)."""
 
 import numpy as np
+
 import pytest
 
 import contactlcp as cl
 from contactlcp import fem
+from contactlcp.contact.recovery import EventKind
 
 E, G0 = 1.0e9, 1.0e-3  # Pa; initial gap [m]
 
@@ -45,7 +47,7 @@ def test_the_gap_closes_at_the_right_load_factor():
     """Prescribed displacement 3 mm grows with λ; the 1 mm gap closes at λ = 1/3, all five
     pairs at once (a degenerate step)."""
     res = cl.solve(block_over_gap(3.0e-3), algorithm="load")
-    closes = [e for e in res.events if e.change.startswith("closes")]
+    closes = [e for e in res.events if e.kind == EventKind.CLOSES]
     assert len(closes) == 5
     assert all(e.parameter == pytest.approx(1 / 3, rel=1e-12) for e in closes)
     assert sorted(e.pair for e in closes) == [0, 1, 2, 3, 4]

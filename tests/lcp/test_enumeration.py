@@ -63,6 +63,6 @@ def test_load_path_first_event_at_the_right_load_factor():
     """w = M z + q_fixed + λ q_load with M = I: w_0 = 1 - 4λ reaches 0 at λ = 0.25."""
     res = load_path(np.eye(2), q_load=[-4.0, 1.0], q_fixed=[1.0, 1.0], keep_states=True)
     assert res.success
-    assert [(s.entering, s.leaving) for s in res.history] == [("lambda", "w[0]")]
+    assert [(s.entering_name, s.leaving_name) for s in res.history] == [("lambda", "w[0]")]
     assert res.history[0].parameter == pytest.approx(0.25, rel=1e-14)
     assert res.z == pytest.approx([3.0, 0.0], rel=1e-14)  # z_0 = 4λ - 1 at λ = 1

@@ -62,7 +62,7 @@ def test_tolerances_are_checked_and_overridable():
 def test_history_names_variables():
     M = np.array([[2.0, 1.0], [1.0, 2.0]])
     res = lemke(M, [-1.0, 1.0])
-    assert [(s.entering, s.leaving) for s in res.history] == [("p", "w[0]"), ("z[0]", "p")]
+    assert [(s.entering_name, s.leaving_name) for s in res.history] == [("p", "w[0]"), ("z[0]", "p")]
     assert res.z == pytest.approx([0.5, 0.0])
 
 

@@ -2,12 +2,14 @@
 
 import matplotlib.image as mpimg
 import numpy as np
+
 import pytest
 from matplotlib.collections import LineCollection
 from matplotlib.patches import Rectangle
 
 import contactlcp as cl
 from contactlcp import fem
+from contactlcp.contact.recovery import EventKind
 from contactlcp.examples import three_plates
 from contactlcp.post import (auto_scale, contact_stress_figure, deformed_shape_figure,
                              load_path_figure, save_figures)
@@ -252,7 +254,7 @@ def test_load_path_has_one_marker_per_event(plates):
     assert markers == {"slides freely while open": 64, "closes": 11}
     closes = [ln for ln in ax.get_lines() if ln.get_gid() == "events:closes"][0]
     assert np.array_equal(closes.get_ydata(),
-                          [e.parameter for e in res.events if e.change.startswith("closes")])
+                          [e.parameter for e in res.events if e.kind == EventKind.CLOSES])
     assert ax.get_ylabel() == "load factor λ" and ax.get_yscale() == "linear"
 
 

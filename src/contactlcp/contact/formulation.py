@@ -65,6 +65,15 @@ class ContactLCP:
         q[np.abs(q) <= 1e-13 * scale] = 0.0
         return q
 
+    @property
+    def twins(self) -> np.ndarray:
+        """The twin columns ``(m + k, m + m_t + k)``: ``z_t⁺`` and ``z_t⁻`` of each
+        tangential pair, exact negatives of each other in ``M`` (for the solvers'
+        degeneracy rules, :mod:`contactlcp.lcp.degeneracy`)."""
+        m, mt = self.m, self.mt
+        k = np.arange(mt)
+        return np.column_stack([m + k, m + mt + k])
+
     def dislocations(self, z: np.ndarray) -> np.ndarray:
         """Link dislocations ``d = (z_n − g0, z_t⁺ − z_t⁻)``."""
         m, mt = self.m, self.mt

@@ -10,14 +10,16 @@ history ("pair 57 at x = 1.40 starts slipping in +t").
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
 from contactlcp.contact.formulation import ContactLCP
 from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA, Pairs
 from contactlcp.contact.stiffness import BasicSystem
+from contactlcp.lcp import variable_kind
 
-__all__ = ["PairTable", "recover", "Event", "events", "Mechanism", "mechanism"]
+__all__ = ["PairTable", "recover", "Event", "EventKind", "events", "Mechanism", "mechanism"]
 
 OPEN, STICK, SLIP = "open", "stick", "slip"
 
@@ -330,55 +332,69 @@ def _checks(basic, pairs, table, u, reactions, contact, x, x_field, z,
 
 
 # --------------------------------------------------------------------------- events
+class EventKind(StrEnum):
+    """What happened to a pair at one step of the path."""
+
+    OPENS = "opens"
+    CLOSES = "closes"
+    STARTS_SLIPPING = "starts slipping"
+    STOPS_SLIPPING = "stops slipping"
+    SLIDES_FREELY = "slides freely while open"
+    END = "end of path"
+
+
 @dataclass(frozen=True)
 class Event:
     """One step of the solve read as mechanics: at ``parameter`` (load factor, or the
-    pre-compression force p), ``pair`` changed (``change`` as in the text)."""
+    pre-compression force p), ``pair`` changed: ``kind``, in words ``change``; ``text``
+    the whole sentence."""
 
     step: int
     parameter: float
     pair: int
+    kind: EventKind
     change: str
     text: str
 
 
 _LEAVE = {  # the variable that reaches zero at a step, and what that means
-    ("w", "n"): "opens (its normal force reaches zero)",
-    ("w", "t+"): "starts slipping in +t (friction reserve used up)",
-    ("w", "t-"): "starts slipping in -t (friction reserve used up)",
-    ("z", "n"): "closes (its gap reaches zero)",
-    ("z", "t+"): "stops slipping in +t (sticks)",
-    ("z", "t-"): "stops slipping in -t (sticks)",
+    ("w", "n"): (EventKind.OPENS, "opens (its normal force reaches zero)"),
+    ("w", "t+"): (EventKind.STARTS_SLIPPING, "starts slipping in +t (friction reserve used up)"),
+    ("w", "t-"): (EventKind.STARTS_SLIPPING, "starts slipping in -t (friction reserve used up)"),
+    ("z", "n"): (EventKind.CLOSES, "closes (its gap reaches zero)"),
+    ("z", "t+"): (EventKind.STOPS_SLIPPING, "stops slipping in +t (sticks)"),
+    ("z", "t-"): (EventKind.STOPS_SLIPPING, "stops slipping in -t (sticks)"),
 }
 
 
-def events(history, lcp: ContactLCP, algorithm: str) -> list[Event]:
+def events(history, lcp: ContactLCP, parameter: str, starts_open: bool) -> list[Event]:
     """The step history in words: each pivot's leaving variable is the link that switched.
 
-    Pairs are followed open or closed along the path (the increasing-load path starts
-    with every pair that has a gap open, the pre-compression path with all pressed), so
-    that a reserve running out on an open pair reads as what it is: the pair, carrying
+    ``parameter`` names the path parameter (e.g. "load factor"). Pairs are followed open
+    or closed along the path (``starts_open``: the path starts with every pair that has a
+    gap open, as the increasing-load path does; else with all pressed), so that a
+    reserve running out on an open pair reads as what it is: the pair, carrying
     nothing, slides freely (method.md §7: that motion counts as slip once it closes)."""
     out = []
     pairs = lcp.pairs
-    what = "load factor" if algorithm == "load" else "pre-compression p"
-    is_open = (pairs.g0 > 0) if algorithm == "load" else np.zeros(pairs.m, bool)
+    n = lcp.M.shape[0]
+    is_open = (pairs.g0 > 0) if starts_open else np.zeros(pairs.m, bool)
     for s in history:
-        name = s.leaving
-        if name in ("p", "lambda"):
-            change = "the path parameter leaves: end of the path"
-            pair = -1
-            text = f"step {s.index}: the solution is reached at {what} = {s.parameter:.6g}"
+        var, k = variable_kind(s.leaving, n)
+        if var == "drive":
+            kind, change, pair = EventKind.END, "the path parameter leaves: end of the path", -1
+            text = f"step {s.index}: the solution is reached at {parameter} = {s.parameter:.6g}"
         else:
-            kind, k = name[0], int(name[2:-1])
             pair, row = lcp.row(k)
-            change = _LEAVE[(kind, row)]
+            kind, change = _LEAVE[(var, row)]
             if row == "n":
-                is_open[pair] = kind == "w"
-            elif kind == "w" and is_open[pair]:
+                is_open[pair] = var == "w"
+            elif var == "w" and is_open[pair]:
+                kind = EventKind.SLIDES_FREELY
                 change = f"slides freely in {row[1:]}t while open (no contact force)"
-            text = f"step {s.index}: {pairs.describe(pair)} {change} at {what} = {s.parameter:.6g}"
-        out.append(Event(s.index, s.parameter, pair, change, text))
+            text = (f"step {s.index}: {pairs.describe(pair)} {change} at {parameter} = "
+                    f"{s.parameter:.6g}")
+        out.append(Event(s.index, s.parameter, pair, kind, change, text))
     return out
 
 

@@ -2,21 +2,53 @@
 
 A solver never raises for a numerical outcome: "no solution along this path" (a ray) or
 "step limit reached" are statuses of the result, with a sentence that explains them.
+
+Variables are numbered as in the basis: ``i`` for ``w_i``, ``n + j`` for ``z_j`` and ``2n``
+for the driving variable (the pre-compression ``p`` of :func:`~contactlcp.lcp.lemke`, the
+load factor ``λ`` of :func:`~contactlcp.lcp.load_path`). History records and rays carry
+these integers; :func:`variable_name` turns one into words for a message.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 import numpy as np
 
-#: Statuses a result can have.
-SOLVED = "solved"
-RAY = "ray"
-MAX_STEPS = "max_steps"
-#: load_path only: the load factor came back to 0 (the path turned back).
-RETURNED = "returned"
-NUMERICAL = "numerical_failure"
+__all__ = ["Status", "Tolerances", "Step", "Ray", "LCPResult", "variable_kind",
+           "variable_name"]
+
+
+class Status(StrEnum):
+    """How a path ended. A ``StrEnum``: ``Status.SOLVED == "solved"`` holds."""
+
+    SOLVED = "solved"
+    #: the entering variable can grow without bound: no solution on this path
+    RAY = "ray"
+    MAX_STEPS = "max_steps"
+    #: load_path only: the load factor came back to 0 (the path turned back)
+    RETURNED = "returned"
+    NUMERICAL = "numerical_failure"
+
+
+SOLVED, RAY, MAX_STEPS, RETURNED, NUMERICAL = (Status.SOLVED, Status.RAY, Status.MAX_STEPS,
+                                               Status.RETURNED, Status.NUMERICAL)
+
+
+def variable_kind(var: int, n: int) -> tuple[str, int]:
+    """``("w", i)``, ``("z", j)`` or ``("drive", 0)`` for variable number ``var``."""
+    if var < n:
+        return "w", int(var)
+    if var < 2 * n:
+        return "z", int(var - n)
+    return "drive", 0
+
+
+def variable_name(var: int, n: int, drive: str = "p") -> str:
+    """``"w[3]"``, ``"z[0]"`` or the driving variable's name, for messages."""
+    kind, i = variable_kind(var, n)
+    return drive if kind == "drive" else f"{kind}[{i}]"
 
 
 @dataclass(frozen=True)
@@ -49,27 +81,45 @@ class Tolerances:
 
 @dataclass(frozen=True)
 class Step:
-    """One pivot: the variable that entered the basis, the one that left, and the value
-    of the path parameter right after it (the pre-compression ``p`` for :func:`lemke`,
-    the load factor ``lambda`` for :func:`load_path`)."""
+    """One pivot: the variable that entered the basis, the one that left (variable
+    numbers, see the module docstring), and the value of the path parameter right after
+    it (``p`` for :func:`lemke`, ``λ`` for :func:`load_path`)."""
 
     index: int
     parameter: float
-    entering: str
-    leaving: str
+    entering: int
+    leaving: int
+    #: size of the LCP, to read the variable numbers
+    n: int
+    #: name of the driving variable in messages
+    drive: str = "p"
     #: The state ``z`` after the pivot (only when the solver was asked to keep states).
     z: np.ndarray | None = None
+
+    @property
+    def entering_name(self) -> str:
+        return variable_name(self.entering, self.n, self.drive)
+
+    @property
+    def leaving_name(self) -> str:
+        return variable_name(self.leaving, self.n, self.drive)
 
 
 @dataclass(frozen=True)
 class Ray:
     """Direction of an unbounded edge of the path: along it ``z``, ``w`` and the path
-    parameter change by ``z``, ``w``, ``parameter`` per unit of the entering variable."""
+    parameter change by ``z``, ``w``, ``parameter`` per unit of the entering variable
+    (a variable number)."""
 
-    entering: str
+    entering: int
     z: np.ndarray
     w: np.ndarray
     parameter: float
+    drive: str = "p"
+
+    @property
+    def entering_name(self) -> str:
+        return variable_name(self.entering, self.z.size, self.drive)
 
 
 @dataclass
@@ -85,7 +135,7 @@ class LCPResult:
 
     z: np.ndarray
     w: np.ndarray
-    status: str
+    status: Status
     message: str
     steps: int
     residual: float
@@ -94,13 +144,14 @@ class LCPResult:
     #: Final value of the path parameter: ``p`` for lemke, ``lambda`` for load_path.
     parameter: float = 0.0
     #: For load_path: the load factor reached (1.0 when solved; where the path stopped
-    #: otherwise, e.g. the load at which the structure becomes a mechanism).
+    #: otherwise, e.g. the load factor at which the path becomes unbounded).
     load_factor: float | None = None
     ray: Ray | None = None
     #: Pivots spent solving the fixed part alone (load_path with a ``q_fixed``).
     start_steps: int = 0
-    #: Final basis: variable numbers, ``i`` for ``w_i``, ``n + j`` for ``z_j`` and ``2n``
-    #: for the path parameter (one entry per row).
+    #: Final basis: variable numbers, one entry per row. When solved, a complementary
+    #: set (``i`` or ``n + i`` for every ``i``): pass it as ``start=`` to warm-start a
+    #: solve of a nearby problem.
     basis: np.ndarray | None = None
 
     @property
@@ -109,6 +160,6 @@ class LCPResult:
 
     def __repr__(self) -> str:  # short: arrays can be large
         return (
-            f"LCPResult(status={self.status!r}, steps={self.steps}, "
+            f"LCPResult(status={self.status.value!r}, steps={self.steps}, "
             f"residual={self.residual:.3g}, n={self.z.size}, message={self.message!r})"
         )

@@ -21,7 +21,9 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import MaxNLocator
 
+from contactlcp.algorithms import algorithm as registered
 from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA
+from contactlcp.contact.recovery import EventKind
 from contactlcp.errors import ModelError
 
 __all__ = ["contact_stress_figure", "deformed_shape_figure", "load_path_figure",
@@ -37,14 +39,14 @@ _CM = 1.0 / 2.54
 STATE_COLOURS = {"open": "#dcdcdc", "stick": "#bfe6bf", "slip": "#fdd3a8"}
 _STATE_MARKERS = {"open": "#7f7f7f", "stick": "#2ca02c", "slip": "#e6550d"}
 
-#: event kind -> (start of the event text in ``contact.recovery``, marker colour, marker)
+#: event kind -> (label, marker colour, marker)
 EVENT_KINDS = {
-    "opens": ("opens", "#1f77b4", "o"),
-    "closes": ("closes", "#2ca02c", "s"),
-    "starts slipping": ("starts slipping", "#d62728", "^"),
-    "stops slipping": ("stops slipping", "#9467bd", "v"),
-    "slides freely while open": ("slides freely", "#9a9a9a", "."),
-    "end of path": ("the path parameter leaves", "#000000", "*"),
+    EventKind.OPENS: ("opens", "#1f77b4", "o"),
+    EventKind.CLOSES: ("closes", "#2ca02c", "s"),
+    EventKind.STARTS_SLIPPING: ("starts slipping", "#d62728", "^"),
+    EventKind.STOPS_SLIPPING: ("stops slipping", "#9467bd", "v"),
+    EventKind.SLIDES_FREELY: ("slides freely while open", "#9a9a9a", "."),
+    EventKind.END: ("end of path", "#000000", "*"),
 }
 
 _RC = {"font.size": 9.0, "axes.titlesize": 10.0, "axes.labelsize": 9.0,
@@ -317,13 +319,6 @@ def deformed_shape_figure(result, scale: float | None = None) -> Figure:
 
 
 # ------------------------------------------------------------------------- load path
-def _event_kind(change: str) -> str:
-    for kind, (start, _, _) in EVENT_KINDS.items():
-        if change.startswith(start):
-            return kind
-    return "other"
-
-
 def load_path_figure(result) -> Figure:
     """The path of the solve, one marker per event, coloured by what happened.
 
@@ -331,33 +326,34 @@ def load_path_figure(result) -> Figure:
     pre-compression p [N] on a log scale (the steps at p = 0, the end of the path, are
     left out)."""
     evs = list(result.events)
-    load = result.algorithm == "load"
+    alg = registered(result.algorithm)
+    load = alg.load_factor
     steps = np.array([e.step for e in evs], dtype=float)
     par = np.array([e.parameter for e in evs], dtype=float)
-    kinds = np.array([_event_kind(e.change) for e in evs], dtype=object)
+    kinds = np.array([e.kind for e in evs], dtype=object)
     keep = np.ones(len(evs), bool) if load else par > 0
     with _style():
         fig = _figure(10.0)
         ax = fig.add_subplot()
         if keep.any():
             ax.plot(steps[keep], par[keep], "-", color="0.75", lw=0.8, zorder=1)
-        for kind, (_, colour, marker) in list(EVENT_KINDS.items()) + [("other", ("", "k", "x"))]:
+        for kind, (label, colour, marker) in EVENT_KINDS.items():
             sel = keep & (kinds == kind)
             if sel.any():
                 ax.plot(steps[sel], par[sel], ls="none", marker=marker, color=colour,
-                        ms=9 if marker in ".*" else 5, zorder=3, gid=f"events:{kind}",
-                        label=f"{kind} ({int(sel.sum())})")
+                        ms=9 if marker in ".*" else 5, zorder=3, gid=f"events:{label}",
+                        label=f"{label} ({int(sel.sum())})")
         if load:
-            ax.axhline(1.0, color="0.3", ls="--", lw=0.8, zorder=0, label="full load (λ = 1)")
+            ax.axhline(1.0, color="0.3", ls="--", lw=0.8, zorder=0, label=f"full load ({alg.symbol} = 1)")
             if result.status == "mechanism" and result.load_factor is not None:
                 ax.axhline(result.load_factor, color="#d62728", ls=":", lw=1.0,
-                           label=f"mechanism at λ = {result.load_factor:.4g}")
-            ax.set_ylabel("load factor λ")
+                           label=f"mechanism at {alg.symbol} = {result.load_factor:.4g}")
+            ax.set_ylabel(f"{alg.parameter} {alg.symbol}")
         else:
             ax.set_yscale("log")
-            ax.set_ylabel("pre-compression p [N]")
+            ax.set_ylabel(f"{alg.parameter} [N]")
             if (~keep).any():
-                ax.text(0.99, 0.98, f"not shown: {int((~keep).sum())} step(s) at p = 0",
+                ax.text(0.99, 0.98, f"not shown: {int((~keep).sum())} step(s) at {alg.symbol} = 0",
                         transform=ax.transAxes, ha="right", va="top", fontsize=9)
         ax.set_xlabel("step")
         ax.xaxis.set_major_locator(MaxNLocator(integer=True))

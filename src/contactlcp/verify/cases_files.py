@@ -18,11 +18,27 @@ from typing import Callable
 import numpy as np
 
 from contactlcp import fem
+from contactlcp.algorithms import ALGORITHMS as _REGISTRY
 from contactlcp.verify.common import Row, example_file, solved
 
 __all__ = ["case_plate_on_plate", "case_retaining_wall", "EXTRA_CASES"]
 
-ALGORITHMS = ("compression", "load")
+#: every registered algorithm; the first is the reference the others are compared with
+ALGORITHMS = tuple(_REGISTRY)
+
+
+def _agreement_rows(case: str, results: dict) -> list:
+    """Every algorithm against the first: normal forces and pair states."""
+    ref_name = ALGORITHMS[0]
+    ref = results[ref_name]
+    rows = []
+    for alg in ALGORITHMS[1:]:
+        rows.append(Row(case, f"max |x_n, {alg} − x_n, {ref_name}| / max x_n", 0.0,
+                        _agreement(ref, results[alg]), 1e-6, "absolute"))
+        rows.append(Row(case, f"pairs with the same state ({alg}, {ref_name})",
+                        float(ref.pairs.m),
+                        float(np.sum(ref.table.state == results[alg].table.state)), 0.0))
+    return rows
 
 
 def _load(name: str):
@@ -99,12 +115,7 @@ def case_plate_on_plate() -> list:
                  "friction cone, every pair"),
         ]
         rows += _zone_rows(case, res, alg)
-    rows.append(Row(case, "max |x_n, load − x_n, compression| / max x_n", 0.0,
-                     _agreement(results["compression"], results["load"]), 1e-6, "absolute"))
-    rows.append(Row(case, "pairs with the same state in both algorithms",
-                     float(results["compression"].pairs.m),
-                     float(np.sum(results["compression"].table.state
-                                  == results["load"].table.state)), 0.0))
+    rows += _agreement_rows(case, results)
 
     # the same plate pushed harder than friction can hold
     too = plate_hand(PLATE["H_too_large"])
@@ -189,12 +200,7 @@ def case_retaining_wall() -> list:
                  float(t.sigma_n[np.argmax(x)]), None, "rigid-base trapezoid"),
         ]
         rows += _zone_rows(case, res, alg)
-    rows.append(Row(case, "max |x_n, load − x_n, compression| / max x_n", 0.0,
-                     _agreement(results["compression"], results["load"]), 1e-6, "absolute"))
-    rows.append(Row(case, "pairs with the same state in both algorithms",
-                     float(results["compression"].pairs.m),
-                     float(np.sum(results["compression"].table.state
-                                  == results["load"].table.state)), 0.0))
+    rows += _agreement_rows(case, results)
     return rows
 
 

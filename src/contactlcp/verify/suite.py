@@ -15,6 +15,7 @@ from typing import Callable
 
 import numpy as np
 
+from contactlcp.algorithms import ALGORITHMS
 from contactlcp.analysis import solve
 from contactlcp.verify import models as vm
 from contactlcp.verify.common import Row, example, solved as _solved
@@ -56,7 +57,7 @@ def case_beam() -> list[Row]:
     examples/beam_on_supports.toml."""
     ex = vm.BEAM["exact"]
     rows = []
-    for algorithm in ("compression", "load"):
+    for algorithm in ALGORITHMS:
         res = _solved(example("beam_on_supports"), algorithm)
         x_n = dict(zip(res.pairs.coords[:, 0], res.table.x_n))
         v4 = float(res.solution.displacements("beam", "v")[4, 0])
@@ -195,7 +196,7 @@ def case_block() -> list[Row]:
                         float(res.table.x_t.sum()), 1e-9, "equilibrium"))
         rows.append(Row("block", f"slipping pairs at H = {ratio} f P", np.nan,
                         float(np.sum(res.table.state == "slip")), None))
-    for algorithm in ("compression", "load"):
+    for algorithm in ALGORITHMS:
         res = solve(vm.block_on_base(H=1.1 * f * P), algorithm=algorithm)
         rows.append(Row("block", f"H = 1.1 f P is a mechanism ({algorithm})", 1.0,
                         float(res.status == "mechanism"), 0.0, res.message[:60] + "…"))
@@ -275,7 +276,7 @@ def write_figures(out: Path, names=None) -> list[Path]:
     fig_dir.mkdir(parents=True, exist_ok=True)
     paths = []
     if "three_plates" in names:
-        for algorithm in ("compression", "load"):
+        for algorithm in ALGORITHMS:
             res = _solved(example("three_plates"), algorithm)
             paths += save_figures(res, fig_dir, prefix=f"three_plates_{algorithm}_",
                                   stress_unit="MPa")

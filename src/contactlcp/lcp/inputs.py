@@ -1,0 +1,82 @@
+"""Checks of the solvers' inputs and the exact normalisation of their data."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from contactlcp.lcp.result import SOLVED, LCPResult, Ray, Step
+
+__all__ = ["as_matrix", "as_vector", "as_basis", "pow2", "unscale"]
+
+
+def as_matrix(M) -> np.ndarray:
+    try:
+        M = np.array(M, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"M must be a square array of numbers: {exc}") from None
+    if M.ndim != 2 or M.shape[0] != M.shape[1] or M.shape[0] == 0:
+        raise ValueError(f"M must be a non-empty square matrix, got shape {M.shape}")
+    if not np.all(np.isfinite(M)):
+        i, j = np.argwhere(~np.isfinite(M))[0]
+        raise ValueError(f"M[{i}, {j}] = {M[i, j]}: every entry of M must be finite")
+    return M
+
+
+def as_vector(v, n: int, name: str) -> np.ndarray:
+    try:
+        v = np.array(v, dtype=float).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be a vector of numbers: {exc}") from None
+    if v.size != n:
+        raise ValueError(f"{name} has {v.size} entries; M is {n} x {n}, so it needs {n}")
+    if not np.all(np.isfinite(v)):
+        i = int(np.flatnonzero(~np.isfinite(v))[0])
+        raise ValueError(f"{name}[{i}] = {v[i]}: every entry of {name} must be finite")
+    return v
+
+
+def as_basis(start, n: int) -> np.ndarray | None:
+    """A complementary basis: ``n`` variable numbers, entry ``i`` being ``i`` (``w_i``)
+    or ``n + i`` (``z_i``), as :attr:`LCPResult.basis` of a solved result."""
+    if start is None:
+        return None
+    try:
+        b = np.array(start, dtype=int).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"start must be a basis of variable numbers: {exc}") from None
+    if b.size != n:
+        raise ValueError(f"start has {b.size} entries; a basis of this LCP has {n}")
+    i = np.arange(n)
+    bad = (b != i) & (b != i + n)
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"start[{k}] = {b[k]}: a complementary basis holds {k} (w[{k}]) or "
+                         f"{k + n} (z[{k}]) in row {k}; pass the basis of a solved result")
+    return b
+
+
+def pow2(x: float) -> float:
+    """The power of two nearest to ``x`` (1 for zero): dividing by it is exact."""
+    return float(2.0 ** np.round(np.log2(x))) if x > 0.0 else 1.0
+
+
+def unscale(res: LCPResult, z_unit: float, w_unit: float, p_unit: float) -> LCPResult:
+    """Result of a normalised solve in the caller's units."""
+    if z_unit == 1.0 and w_unit == 1.0 and p_unit == 1.0:
+        return res
+    z, w = res.z * z_unit, res.w * w_unit
+    res.z, res.w = z, w
+    if res.status == SOLVED:
+        res.residual = float(np.abs(np.minimum(z, w)).max())
+    else:
+        res.residual *= max(z_unit, w_unit)
+    res.parameter *= p_unit
+    res.history = [
+        Step(s.index, s.parameter * p_unit, s.entering, s.leaving, s.n, s.drive,
+             None if s.z is None else s.z * z_unit)
+        for s in res.history
+    ]
+    if res.ray is not None:
+        r = res.ray
+        res.ray = Ray(r.entering, r.z * z_unit, r.w * w_unit, r.parameter * p_unit, r.drive)
+    return res

@@ -1,0 +1,200 @@
+"""One complementary pivoting path: its state, the loop that follows it, and the rules
+that end it.
+
+The loop (:func:`follow`) is the same for both algorithms: the entering variable's
+direction, the ratio test (:mod:`contactlcp.lcp.ratio`), the degeneracy rules
+(:mod:`contactlcp.lcp.degeneracy`), the pivot, the complement of the leaving variable
+enters next. What ends the path is a *stop rule* object:
+
+* :class:`DriveLeaves` (Lemke): the pre-compression ``p`` leaves the basis;
+* :class:`FullLoad` (increasing load): the load factor ``λ`` reaches 1, or it leaves
+  the basis (the path came back to ``λ = 0``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from contactlcp.lcp.basis import Basis, one_blas_thread
+from contactlcp.lcp.degeneracy import pass_over, twin_swap_row
+from contactlcp.lcp.ratio import Lexicographic, min_ratio
+from contactlcp.lcp.result import MAX_STEPS, NUMERICAL, RAY, RETURNED, SOLVED, Ray, Status, Step
+
+__all__ = ["Path", "End", "DriveLeaves", "FullLoad", "follow"]
+
+
+@dataclass
+class End:
+    """How :func:`follow` ended: the status, the variable entering at that moment (for a
+    solution, the member of the missing complementary pair; for a ray, the one that
+    nothing blocks) and, for a ray, its direction ``B⁻¹ a``."""
+
+    status: Status
+    entering: int | None = None
+    d: np.ndarray | None = None
+
+
+class Path:
+    """State of one path of the system ``I w - M z - a_drive · drive = b``.
+
+    ``var_tol`` is the zero tolerance of every variable (``w``, ``z``, drive), ``twin``
+    the twin columns (``-1``: none). ``progress(steps, parameter)`` is called after every
+    pivot; ``drive_unit`` converts the driving variable to the caller's units for it."""
+
+    def __init__(self, M, b, drive_col, drive_name: str, tol, var_tol, twin,
+                 refactor_every: int | None = None, keep_states: bool = False,
+                 progress=None, drive_unit: float = 1.0):
+        n = M.shape[0]
+        self.n = n
+        self.drive = 2 * n
+        self.drive_name = drive_name
+        self.tol = tol
+        self.var_tol = var_tol
+        self.twin = twin
+        self.basis = Basis(M, b, drive_col)
+        self.lex = Lexicographic()
+        self.refactor_every = max(100, n // 4) if refactor_every is None else int(refactor_every)
+        self.keep_states = keep_states
+        self.progress = progress
+        self.drive_unit = drive_unit
+        self.steps = 0
+        self.history: list[Step] = []
+
+    def complement(self, var: int) -> int:
+        return var + self.n if var < self.n else var - self.n
+
+    def drive_value(self) -> float:
+        return self.basis.value(self.drive)
+
+    def row_tol(self, rows=None) -> np.ndarray:
+        vt = self.var_tol[self.basis.basis]
+        return vt if rows is None else vt[rows]
+
+    def clean(self) -> bool:
+        """Zero the basic values within tolerance of zero (never a negative step length
+        on a round-off ``-1e-12``); False if feasibility is lost beyond that."""
+        beta = self.basis.beta
+        beta[np.abs(beta) <= self.row_tol()] = 0.0
+        return not (beta < 0.0).any()
+
+    def start(self, basis: np.ndarray, max_condition: float = 1e12) -> bool:
+        """Start from a given feasible basis, which becomes the lexicographic reference.
+        Refused when it is singular or its condition number exceeds ``max_condition``
+        (a start state that is not unique)."""
+        B = self.basis.reset(basis, max_condition)
+        if B is None:
+            return False
+        self.lex = Lexicographic(B)
+        self.clean()
+        return True
+
+    def choose(self, tied: np.ndarray, d: np.ndarray, entering: int) -> int:
+        """The leaving row among ``tied``: :func:`pass_over`, then lexicographic."""
+        rows = pass_over(self.twin, self.basis.basis, self.basis.row_of, tied, entering)
+        if rows.size == 1:
+            return int(rows[0])
+        return self.lex.choose(self.basis.inverse_rows(rows), rows, d[rows], self.tol.lex)
+
+    def pivot(self, row: int, entering: int, d: np.ndarray, t: float) -> int:
+        """One pivot and its record; returns the leaving variable."""
+        leaving = self.basis.pivot(row, entering, d, t)
+        self.steps += 1
+        if not self.clean() and not (self.basis.refactor() and self.clean()):
+            # feasibility lost beyond tolerance even after refactoring: clip the round-off
+            # (the final solve recomputes the solution from its basis and re-checks it)
+            np.maximum(self.basis.beta, 0.0, out=self.basis.beta)
+        self.history.append(Step(self.steps, self.drive_value(), entering, leaving, self.n,
+                                 self.drive_name,
+                                 self.basis.state_z() if self.keep_states else None))
+        if self.progress is not None:
+            self.progress(self.steps, self.drive_value() * self.drive_unit)
+        return leaving
+
+    def ray(self, entering: int, d: np.ndarray) -> Ray:
+        n = self.n
+        dx = np.zeros(2 * n + 1)
+        dx[self.basis.basis] = -d
+        dx[entering] = 1.0
+        return Ray(entering, dx[n:2 * n].copy(), dx[:n].copy(), float(dx[2 * n]),
+                   self.drive_name)
+
+
+class DriveLeaves:
+    """Lemke's stop rule: the path ends when the pre-compression ``p`` leaves the basis
+    (at zero within round-off it already solves the LCP). When ``p`` ties with other
+    blocking rows it leaves first: the path ends at the first point where it can."""
+
+    def ends_before(self, path: Path, entering: int, d, block) -> End | None:
+        if path.drive_value() <= path.var_tol[path.drive]:
+            return End(SOLVED, entering)
+        return None
+
+    def forced_row(self, path: Path, tied: np.ndarray) -> int | None:
+        r = path.basis.row_of[path.drive]
+        return int(r) if r in tied else None
+
+    def after(self, path: Path, leaving: int) -> End | None:
+        return End(SOLVED) if leaving == path.drive else None
+
+
+class FullLoad:
+    """The increasing-load stop rule: the path ends when ``λ`` would pass 1 before (or
+    with) the next event; ``λ`` leaving the basis means it came back to 0."""
+
+    def ends_before(self, path: Path, entering: int, d, block) -> End | None:
+        r = path.basis.row_of[path.drive]
+        if r < 0:  # λ itself enters: it moves at exactly rate 1
+            lam0, rate = 0.0, 1.0
+        else:
+            lam0, rate = path.basis.beta[r], -d[r]
+            if not rate > path.tol.pivot * (np.abs(d).max() or 1.0):
+                return None
+        if block is None or lam0 + rate * block[0] >= 1.0 - path.tol.zero:
+            return End(SOLVED, entering)
+        return None
+
+    def forced_row(self, path: Path, tied: np.ndarray) -> int | None:
+        return None
+
+    def after(self, path: Path, leaving: int) -> End | None:
+        return End(RETURNED) if leaving == path.drive else None
+
+
+def follow(path: Path, entering: int, stop, max_steps: int) -> End:
+    """Pivot from ``entering`` until ``stop`` ends the path, a ray, or the step limit
+    (BLAS limited to one thread: see :func:`~contactlcp.lcp.basis.one_blas_thread`)."""
+    with one_blas_thread():
+        return _follow(path, entering, stop, max_steps)
+
+
+def _follow(path: Path, entering: int, stop, max_steps: int) -> End:
+    basis = path.basis
+    while True:
+        if path.steps >= max_steps:
+            return End(MAX_STEPS)
+        if basis.since_refactor >= path.refactor_every:
+            if not basis.refactor():
+                return End(NUMERICAL)
+            path.clean()
+        d = basis.direction(entering)
+        block = min_ratio(basis.beta, d, path.row_tol(), path.tol.pivot)
+        end = stop.ends_before(path, entering, d, block)
+        if end is not None:
+            return end
+        if block is None:
+            r = twin_swap_row(path.twin, basis.row_of, basis.beta, path.var_tol, entering)
+            if r < 0:
+                return End(RAY, entering, d)
+            entering = path.complement(path.pivot(r, entering, d, 0.0))
+            continue
+        t, tied = block
+        row = stop.forced_row(path, tied)
+        if row is None:
+            row = path.choose(tied, d, entering)
+        leaving = path.pivot(row, entering, d, t)
+        end = stop.after(path, leaving)
+        if end is not None:
+            return end
+        entering = path.complement(leaving)
