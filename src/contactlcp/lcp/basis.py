@@ -2,10 +2,21 @@
 
 The system is ``A x = b`` with the columns ``e_i`` (``w_i``), ``-M[:, j]`` (``z_j``) and
 ``a_drive`` (the driving variable), numbered ``0..n-1``, ``n..2n-1`` and ``2n``; a basis
-is one variable per row. :class:`Basis` keeps the dense inverse ``B⁻¹`` and the basic
-values ``β = B⁻¹ b``: a pivot is one rank-one update of ``B⁻¹`` (BLAS ``dger``, O(n²)),
-a direction ``B⁻¹ a`` one matrix-vector product. ``B⁻¹`` is recomputed from an LU of
-``B`` on request (:meth:`Basis.refactor`, against accumulated round-off).
+is one variable per *position* ``0..n-1``, and ``β = B⁻¹ b`` holds the basic values by
+position.
+
+Most of a basis is identity columns: every basic ``w_i`` is ``e_i``. With the ``k``
+other basic variables (``z``'s and the driving variable) in the columns ``C`` and ``R``
+the ``k`` rows not covered by a basic ``w`` (the equation rows ``i`` whose ``w_i`` is
+nonbasic), the basis is, rows and columns permuted,
+
+    B = [ I  C_W ]      B⁻¹ = [ I  -C_W X ]      X = C_R⁻¹  (k × k),
+        [ 0  C_R ],           [ 0     X   ],
+
+so :class:`Basis` keeps only ``X`` and the columns ``C``: a direction ``B⁻¹ a`` costs
+O(k² + nk) and a pivot one rank-one update of ``X`` (bordered when ``k`` grows or
+shrinks), O(k²), instead of O(n²) for a dense ``B⁻¹``. ``X`` is recomputed from an LU of
+``C_R`` on request (:meth:`Basis.refactor`, against accumulated round-off).
 """
 
 from __future__ import annotations
@@ -16,10 +27,9 @@ import warnings
 
 import numpy as np
 import scipy.linalg
-from scipy.linalg.blas import dger
 from threadpoolctl import ThreadpoolController
 
-__all__ = ["Basis", "one_blas_thread", "all_blas_threads"]
+__all__ = ["Basis", "one_blas_thread", "single_blas_thread", "all_blas_threads"]
 
 
 @functools.cache
@@ -37,6 +47,18 @@ def one_blas_thread():
         return contextlib.nullcontext()
 
 
+def single_blas_thread(func):
+    """Run ``func`` with BLAS limited to one thread (:func:`one_blas_thread`): the whole
+    of a solve, whose every step and check is O(n²). Under a loaded machine a threaded
+    level-2 call can take milliseconds instead of microseconds (measured: ``dger`` at
+    n = 100, 7.6 ms with two threads, 2.8 µs with one)."""
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        with one_blas_thread():
+            return func(*args, **kwargs)
+    return wrapper
+
+
 def all_blas_threads():
     try:
         return _blas().limit(limits=None, user_api="blas")
@@ -45,10 +67,14 @@ def all_blas_threads():
 
 
 class Basis:
-    """A basis of ``[I, -M, a_drive]``, its inverse and the basic values ``β = B⁻¹ b``.
+    """A basis of ``[I, -M, a_drive]`` in the block form of the module docstring, and
+    the basic values ``β = B⁻¹ b``.
 
-    ``basis[r]`` is the variable of row ``r``, ``row_of[v]`` the row of variable ``v``
-    (``-1`` when nonbasic). Starts as the all-``w`` basis, ``B = I``."""
+    ``basis[p]`` is the variable at position ``p``, ``row_of[v]`` the position of
+    variable ``v`` (``-1`` when nonbasic). Block ``j < k``: the variable at position
+    ``blk_pos[j]``, its column ``Ct[j]``; ``R[j]`` the ``j``-th uncovered row;
+    ``X = C_R⁻¹`` with ``C_R[a, j] = Ct[j, R[a]]``. Starts as the all-``w`` basis, ``k = 0``.
+    """
 
     def __init__(self, M: np.ndarray, b: np.ndarray, drive_col: np.ndarray):
         n = M.shape[0]
@@ -59,9 +85,19 @@ class Basis:
         self.basis = np.arange(n)
         self.row_of = np.full(2 * n + 1, -1)
         self.row_of[:n] = np.arange(n)
-        self.Binv = np.eye(n)
         self.beta = b.copy()
         self.since_refactor = 0
+        self.k = 0
+        self._X = np.zeros((n, n))
+        self.Ct = np.zeros((n, n))
+        self.R = np.zeros(n, dtype=np.intp)
+        self.blk_pos = np.zeros(n, dtype=np.intp)
+        self.pos_blk = np.full(n, -1)  # position -> block index
+        self.row_blk = np.full(n, -1)  # equation row -> index in R
+
+    @property
+    def X(self) -> np.ndarray:
+        return self._X[: self.k, : self.k]
 
     # -- columns
     def column(self, var: int) -> np.ndarray:
@@ -96,15 +132,60 @@ class Basis:
         return out
 
     # -- solves with the current basis
-    def direction(self, var: int) -> np.ndarray:
-        """``d = B⁻¹ a_var``: basic values move as ``β - t d`` when ``var = t``."""
-        if var < self.n:
-            return np.array(self.Binv[:, var])
-        return self.Binv @ self.column(var)
+    def _spread(self, xz: np.ndarray, aW: np.ndarray | None) -> np.ndarray:
+        """The full vector by position from its block part ``xz``: ``aW - C_W xz`` at
+        the positions of basic ``w``'s (``aW`` the right-hand side there; None: 0)."""
+        k = self.k
+        y = xz @ self.Ct[:k] if k else np.zeros(self.n)
+        out = np.empty(self.n)
+        isw = self.basis < self.n
+        rows = self.basis[isw]
+        out[isw] = -y[rows] if aW is None else aW[rows] - y[rows]
+        out[self.blk_pos[:k]] = xz
+        return out
+
+    def apply_inverse(self, v: np.ndarray) -> np.ndarray:
+        """``B⁻¹ v``."""
+        return self._spread(self.X @ v[self.R[: self.k]], v)
+
+    def direction(self, var: int, refine: bool = False) -> np.ndarray:
+        """``d = B⁻¹ a_var``: basic values move as ``β - t d`` when ``var = t``.
+        ``refine``: one step of iterative refinement, ``d += B⁻¹ (a - B d)`` (about
+        2.5 times the work; it makes the decisions of an ill-conditioned path those of
+        exact arithmetic far more often)."""
+        if var < self.n:  # a nonbasic w_i: its row is uncovered
+            d = self._spread(self.X[:, self.row_blk[var]].copy(), None)
+        else:
+            col = self.column(var)
+            d = self._spread(self.X @ col[self.R[: self.k]], col)
+        if refine:
+            d += self.apply_inverse(self.column(var) - self._times_current(d))
+        return d
+
+    def _times_current(self, x: np.ndarray) -> np.ndarray:
+        """``B x`` for the current basis, O(nk) with the block columns."""
+        k = self.k
+        out = np.zeros(self.n)
+        isw = self.basis < self.n
+        out[self.basis[isw]] = x[isw]
+        if k:
+            out += x[self.blk_pos[:k]] @ self.Ct[:k]
+        return out
 
     def inverse_rows(self, rows: np.ndarray) -> np.ndarray:
-        """Rows ``rows`` of ``B⁻¹`` (for the lexicographic ratio test)."""
-        return self.Binv[rows, :]
+        """Rows ``rows`` (positions) of ``B⁻¹`` (for the lexicographic ratio test)."""
+        k, n = self.k, self.n
+        out = np.zeros((rows.size, n))
+        var = self.basis[rows]
+        isw = var < n
+        if (~isw).any():
+            out[np.ix_(~isw, self.R[:k])] = self.X[self.pos_blk[rows[~isw]]]
+        if isw.any():
+            i = np.flatnonzero(isw)
+            out[i, var[isw]] = 1.0
+            if k:
+                out[np.ix_(i, self.R[:k])] = -(self.Ct[:k, var[isw]].T @ self.X)
+        return out
 
     def value(self, var: int) -> float:
         r = self.row_of[var]
@@ -124,81 +205,181 @@ class Basis:
 
     # -- changes
     def pivot(self, row: int, entering: int, d: np.ndarray, t: float) -> int:
-        """``entering`` takes ``row`` at the value ``t`` (``d = B⁻¹ a_entering``); returns
-        the variable that left."""
+        """``entering`` takes position ``row`` at the value ``t`` (``d = B⁻¹ a_entering``);
+        returns the variable that left. One of four updates of ``X``, O(k²)."""
+        n = self.n
         leaving = int(self.basis[row])
         self.beta -= t * d
         self.beta[row] = t
-        pivot_row = self.Binv[row, :] / d[row]
-        dger(-1.0, pivot_row, d, a=self.Binv.T, overwrite_a=1)  # in place: Binv.T is F-ordered
-        self.Binv[row, :] = pivot_row
+        if entering >= n:
+            if leaving < n:
+                self._grow(row, entering, leaving, d)
+            else:
+                self._replace_column(row, entering, d)
+        elif leaving < n:
+            self._replace_row(entering, leaving, d[row])
+        else:
+            self._shrink(row, entering, d[row])
         self.basis[row] = entering
         self.row_of[leaving] = -1
         self.row_of[entering] = row
         self.since_refactor += 1
         return leaving
 
-    def _factor(self, basis):
-        """LU factors of the basis matrix, or None when it is singular."""
-        B = self.matrix(basis)
-        with np.errstate(all="ignore"), warnings.catch_warnings():
-            warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)  # judged below
-            try:
-                lu = scipy.linalg.lu_factor(B, check_finite=False)
-            except (ValueError, np.linalg.LinAlgError):
-                return None, B
-        diag = np.abs(np.diag(lu[0]))
-        if not np.all(np.isfinite(lu[0])) or diag.min() <= 1e-14 * diag.max():
-            return None, B
-        return lu, B
+    def _grow(self, pos: int, entering: int, i: int, d: np.ndarray) -> None:
+        """A z (or the driving variable) replaces ``w_i``: row ``i`` and the entering
+        column join the block; the bordered inverse, with the Schur complement
+        ``s = d[pos]``."""
+        k = self.k
+        X = self._X
+        u = d[self.blk_pos[:k]]
+        s = d[pos]
+        wr = self.Ct[:k, i] @ X[:k, :k]
+        X[:k, :k] += np.outer(u / s, wr)
+        X[:k, k] = -u / s
+        X[k, :k] = -wr / s
+        X[k, k] = 1.0 / s
+        self.Ct[k] = self.column(entering)
+        self.R[k] = i
+        self.row_blk[i] = k
+        self.blk_pos[k] = pos
+        self.pos_blk[pos] = k
+        self.k = k + 1
 
-    def _load(self, basis, lu, Binv=None) -> None:
-        self.basis = np.array(basis)
+    def _replace_column(self, pos: int, entering: int, d: np.ndarray) -> None:
+        """A block variable replaces another: a rank-one update of ``X``."""
+        k = self.k
+        X = self._X[:k, :k]
+        j = self.pos_blk[pos]
+        u = d[self.blk_pos[:k]]
+        xj = X[j] / u[j]
+        X -= np.outer(u, xj)
+        X[j] = xj
+        self.Ct[j] = self.column(entering)
+
+    def _replace_row(self, entering: int, leaving: int, dpos: float) -> None:
+        """``w_i`` enters where ``w_l`` leaves: uncovered row ``i`` becomes row ``l``."""
+        k = self.k
+        X = self._X[:k, :k]
+        a = self.row_blk[entering]
+        v = self.Ct[:k, leaving] @ X
+        v[a] -= 1.0
+        X -= np.outer(X[:, a] / -dpos, v)
+        self.R[a] = leaving
+        self.row_blk[leaving] = a
+        self.row_blk[entering] = -1
+
+    def _shrink(self, pos: int, entering: int, dpos: float) -> None:
+        """``w_i`` replaces a block variable: row ``i`` and that column leave the block
+        (both moved to the end first, then the inverse of the smaller block)."""
+        k = self.k
+        last = k - 1
+        X = self._X
+        j = self.pos_blk[pos]
+        a = self.row_blk[entering]
+        if j != last:  # block variable j <-> last
+            X[[j, last], :k] = X[[last, j], :k]
+            self.Ct[[j, last]] = self.Ct[[last, j]]
+            pj, pl = self.blk_pos[j], self.blk_pos[last]
+            self.blk_pos[j], self.blk_pos[last] = pl, pj
+            self.pos_blk[pl], self.pos_blk[pj] = j, last
+        if a != last:  # uncovered row a <-> last
+            X[:k, [a, last]] = X[:k, [last, a]]
+            ra, rl = self.R[a], self.R[last]
+            self.R[a], self.R[last] = rl, ra
+            self.row_blk[rl], self.row_blk[ra] = a, last
+        X[:last, :last] -= np.outer(X[:last, last] / X[last, last], X[last, :last])
+        self.row_blk[entering] = -1
+        self.pos_blk[pos] = -1
+        self.k = last
+
+    def _build(self, basis: np.ndarray) -> bool:
+        """Block structure of ``basis`` and ``X`` from an LU of ``C_R``; False when
+        singular."""
+        n = self.n
+        basis = np.asarray(basis)
+        isw = basis < n
+        covered = np.zeros(n, bool)
+        covered[basis[isw]] = True
+        R = np.flatnonzero(~covered)
+        pos = np.flatnonzero(~isw)
+        if R.size != pos.size:
+            return False
+        k = pos.size
+        Ct = np.empty((k, n))
+        for j, p in enumerate(pos):
+            Ct[j] = self.column(basis[p])
+        X = np.eye(0)
+        if k:
+            C_R = np.ascontiguousarray(Ct[:, R].T)
+            with np.errstate(all="ignore"), warnings.catch_warnings():
+                warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)  # judged below
+                try:
+                    lu = scipy.linalg.lu_factor(C_R, check_finite=False)
+                except (ValueError, np.linalg.LinAlgError):
+                    return False
+                diag = np.abs(np.diag(lu[0]))
+                if not np.all(np.isfinite(lu[0])) or diag.min() <= 1e-14 * diag.max():
+                    return False
+                X = scipy.linalg.lu_solve(lu, np.eye(k), check_finite=False)
+        self.basis = basis.copy()
         self.row_of[:] = -1
-        self.row_of[self.basis] = np.arange(self.n)
-        if Binv is None:
-            Binv = scipy.linalg.lu_solve(lu, np.eye(self.n))
-        self.Binv = np.ascontiguousarray(Binv)
-        self.beta = scipy.linalg.lu_solve(lu, self.b)
+        self.row_of[basis] = np.arange(n)
+        self.k = k
+        self._X[:k, :k] = X
+        self.Ct[:k] = Ct
+        self.R[:k] = R
+        self.blk_pos[:k] = pos
+        self.pos_blk[:] = -1
+        self.pos_blk[pos] = np.arange(k)
+        self.row_blk[:] = -1
+        self.row_blk[R] = np.arange(k)
+        self.beta = self.apply_inverse(self.b)
         self.since_refactor = 0
+        return True
 
     def reset(self, basis: np.ndarray, max_condition: float = 1e12) -> np.ndarray | None:
-        """Make ``basis`` the current basis; returns its matrix (None for the identity),
-        or None and no change when it is singular or its condition number (1-norm)
-        exceeds ``max_condition``."""
+        """Make ``basis`` the current basis; returns its matrix, or None and no change
+        when it is singular or its condition number (1-norm) exceeds ``max_condition``."""
         basis = np.asarray(basis)
-        if np.array_equal(basis, np.arange(self.n)):  # all w: nothing to factor
-            self.basis = basis.copy()
-            self.row_of[:] = -1
-            self.row_of[self.basis] = np.arange(self.n)
-            self.Binv = np.eye(self.n)
-            self.beta = self.b.copy()
-            self.since_refactor = 0
-            return np.eye(self.n)
-        lu, B = self._factor(basis)
-        if lu is None:
-            return None
-        Binv = scipy.linalg.lu_solve(lu, np.eye(self.n))
-        cond = np.abs(B).sum(axis=0).max() * np.abs(Binv).sum(axis=0).max()
-        if not cond < max_condition:
-            return None
-        self._load(basis, lu, Binv)
+        B = self.matrix(basis)
+        if not np.array_equal(basis, np.arange(self.n)):
+            with all_blas_threads():
+                old = self.basis.copy()
+                if not self._build(basis):
+                    return None
+                cond = np.abs(B).sum(axis=0).max() * self._inverse_norm1()
+                if not cond < max_condition:
+                    self._build(old)
+                    return None
+            return B
+        self._build(basis)
         return B
 
+    def _inverse_norm1(self) -> float:
+        """``‖B⁻¹‖₁`` (largest column sum of ``|B⁻¹|``), from the block form."""
+        k, n = self.k, self.n
+        if k == 0:
+            return 1.0
+        X = self.X
+        CwX = self.Ct[:k].T @ X  # (n × k): rows at W rows are C_W X
+        isw = self.basis < n
+        wrows = self.basis[isw]
+        # columns of B⁻¹ for uncovered rows R[a]: X[:, a] and -(C_W X)[:, a]
+        col_R = np.abs(X).sum(axis=0) + np.abs(CwX[wrows]).sum(axis=0)
+        return float(max(col_R.max(initial=0.0), 1.0))
+
     def refactor(self) -> bool:
-        """Recompute ``B⁻¹`` and ``β`` from the basis (against accumulated round-off)."""
+        """Recompute ``X`` and ``β`` from the basis (against accumulated round-off)."""
         with all_blas_threads():
-            lu, _ = self._factor(self.basis)
-            if lu is None:
-                return False
-            self._load(self.basis, lu)
-        return True
+            return self._build(self.basis.copy())
 
     # -- a final solve
     def solve(self, basis: np.ndarray, rhs: np.ndarray) -> np.ndarray | None:
         """Solve ``B x = rhs`` for ``basis``, which may differ from the current one in one
-        row: with ``B⁻¹`` (one eta update) and two steps of iterative refinement, O(n²);
-        should that not reach round-off, with a fresh LU. None when singular."""
+        position: with the block inverse (one eta update) and two steps of iterative
+        refinement; should that not reach round-off, with a fresh LU. None when
+        singular."""
         x = self._solve_near(basis, rhs)
         if x is not None:
             return x
@@ -214,7 +395,6 @@ class Basis:
         diff = np.flatnonzero(basis != self.basis)
         if diff.size > 1:
             return None
-        Binv = self.Binv
         if diff.size == 1:
             r = int(diff[0])
             d = self.direction(int(basis[r]))
@@ -222,14 +402,13 @@ class Basis:
                 return None
 
             def apply(v):
-                y = Binv @ v
+                y = self.apply_inverse(v)
                 t = y[r] / d[r]
                 y -= d * t
                 y[r] = t
                 return y
         else:
-            def apply(v):
-                return Binv @ v
+            apply = self.apply_inverse
         x = apply(rhs)
         for _ in range(2):
             x += apply(rhs - self.times(basis, x))

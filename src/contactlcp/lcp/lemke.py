@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from contactlcp.lcp.basis import single_blas_thread
 from contactlcp.lcp.degeneracy import twin_array
 from contactlcp.lcp.inputs import as_basis, as_matrix, as_vector, pow2, unscale
 from contactlcp.lcp.path import DriveLeaves, End, FullLoad, Path, follow
@@ -111,6 +112,7 @@ def _closing_basis(path: Path, end: End) -> np.ndarray | None:
 
 
 # --------------------------------------------------------------------------- lemke
+@single_blas_thread
 def lemke(M, q, covering="ones", *, start=None, twins=None, max_steps: int | None = None,
           tolerances: Tolerances | None = None, keep_states: bool = False,
           refactor_every: int | None = None, progress=None) -> LCPResult:
@@ -257,6 +259,7 @@ def _lemke_on(path: Path, M, q, c, start, max_steps) -> LCPResult:
 
 
 # ----------------------------------------------------------------------- load path
+@single_blas_thread
 def load_path(M, q_load, q_fixed=None, *, z_start=None, start=None, twins=None,
               max_steps: int | None = None, tolerances: Tolerances | None = None,
               keep_states: bool = False, refactor_every: int | None = None,

@@ -178,7 +178,7 @@ def _follow(path: Path, entering: int, stop, max_steps: int) -> End:
             if not basis.refactor():
                 return End(NUMERICAL)
             path.clean()
-        d = basis.direction(entering)
+        d = basis.direction(entering, path.tol.refine)
         block = min_ratio(basis.beta, d, path.row_tol(), path.tol.pivot)
         end = stop.ends_before(path, entering, d, block)
         if end is not None:

@@ -62,12 +62,15 @@ class Tolerances:
     An entry ``d_i`` of the entering column counts as a pivot only when
     ``d_i > pivot * max|d|``. Entries of the lexicographic tie-break rows are compared to
     ``lex`` relative to their largest entry. Multiplying ``M`` and ``q`` by a constant
-    therefore changes no decision of the solver.
+    therefore changes no decision of the solver. ``refine``: every direction ``B⁻¹ a``
+    gets one step of iterative refinement (the confirming run of an ill-conditioned
+    problem, :data:`~contactlcp.lcp.verdicts.TIGHT`).
     """
 
     zero: float = 1e-11
     pivot: float = 1e-10
     lex: float = 1e-10
+    refine: bool = False
 
     def __post_init__(self) -> None:
         for name in ("zero", "pivot", "lex"):

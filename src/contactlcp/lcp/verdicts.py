@@ -17,8 +17,8 @@ __all__ = ["lcp_error", "ray_error", "verified", "confirmed", "VERIFY", "TIGHT"]
 #: a "solved" result must satisfy the LCP on the caller's own ``M`` and ``q`` to this,
 #: relative (see :func:`lcp_error`); a ray's direction likewise
 VERIFY = 1e-8
-#: the tolerances of the confirming second run after a ray
-TIGHT = Tolerances(zero=1e-14, pivot=1e-14, lex=1e-14)
+#: the tolerances of the confirming second run after a ray, with refined directions
+TIGHT = Tolerances(zero=1e-14, pivot=1e-14, lex=1e-14, refine=True)
 
 
 def lcp_error(M: np.ndarray, q: np.ndarray, z: np.ndarray) -> float:
@@ -80,7 +80,7 @@ def confirmed(attempt, tol: Tolerances) -> LCPResult:
         again = attempt(TIGHT)
         if again.status == SOLVED:
             again.message += (f" (A first run with the default tolerances ended with status "
-                              f"{res.status!r}; this one used tolerances of 1e-14.)")
+                              f"{res.status.value!r}; this one used tolerances of 1e-14 and refined directions.)")
             return again
         if res.status == NUMERICAL and again.status == RAY:
             return again
