@@ -6,9 +6,9 @@
 """
 
 from contactlcp.lcp.lemke import lemke, load_path
-from contactlcp.lcp.result import (LCPResult, Ray, Status, Step, Tolerances, variable_kind,
+from contactlcp.lcp.result import (History, LCPResult, Ray, Status, Step, Tolerances, variable_kind,
                                    variable_name)
 from contactlcp.lcp.verdicts import lcp_error
 
-__all__ = ["lemke", "load_path", "lcp_error", "LCPResult", "Ray", "Status", "Step",
+__all__ = ["lemke", "load_path", "lcp_error", "History", "LCPResult", "Ray", "Status", "Step",
            "Tolerances", "variable_kind", "variable_name"]

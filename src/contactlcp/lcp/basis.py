@@ -29,22 +29,43 @@ import numpy as np
 import scipy.linalg
 from threadpoolctl import ThreadpoolController
 
+from contactlcp.lcp import kernels
+
 __all__ = ["Basis", "one_blas_thread", "single_blas_thread", "all_blas_threads"]
 
 
 @functools.cache
-def _blas() -> ThreadpoolController:
-    return ThreadpoolController()  # created after numpy and scipy have loaded their BLAS
+def _blas_libs() -> list:
+    """The BLAS libraries loaded (numpy's and scipy's) and their thread counts at
+    start-up; found once, after numpy and scipy have loaded them."""
+    try:
+        libs = [lc for lc in ThreadpoolController().lib_controllers if lc.user_api == "blas"]
+        return [(lc, lc.num_threads) for lc in libs]
+    except Exception:  # no controllable BLAS: nothing to limit
+        return []
+
+
+@contextlib.contextmanager
+def _blas_threads(count: int | None):
+    """BLAS with ``count`` threads (None: as many as at start-up) inside the block.
+    Direct calls to the libraries' controllers: a ``ThreadpoolController.limit`` queries
+    every library again, ~20 µs, which counts in a solve of n = 100 taking 0.3 ms."""
+    libs = _blas_libs()
+    old = [lc.num_threads for lc, _ in libs]
+    try:
+        for lc, start in libs:
+            lc.set_num_threads(start if count is None else count)
+        yield
+    finally:
+        for (lc, _), n in zip(libs, old):
+            lc.set_num_threads(n)
 
 
 def one_blas_thread():
     """A step is two level-2 BLAS calls on an n × n array (O(n²), memory-bound): more
     threads only add synchronisation (measured 5× slower at n = 1000 with two threads).
     The O(n³) refactorisations get all threads back (:func:`all_blas_threads`)."""
-    try:
-        return _blas().limit(limits=1, user_api="blas")
-    except Exception:  # no controllable BLAS: nothing to limit
-        return contextlib.nullcontext()
+    return _blas_threads(1)
 
 
 def single_blas_thread(func):
@@ -60,10 +81,7 @@ def single_blas_thread(func):
 
 
 def all_blas_threads():
-    try:
-        return _blas().limit(limits=None, user_api="blas")
-    except Exception:
-        return contextlib.nullcontext()
+    return _blas_threads(None)
 
 
 class Basis:
@@ -81,7 +99,7 @@ class Basis:
         self.n = n
         self.negMT = np.ascontiguousarray(-M.T)  # row j = column of z_j in A
         self.b = b
-        self.drive_col = drive_col
+        self.drive_col = np.ascontiguousarray(drive_col, dtype=float)
         self.basis = np.arange(n)
         self.row_of = np.full(2 * n + 1, -1)
         self.row_of[:n] = np.arange(n)
@@ -94,6 +112,8 @@ class Basis:
         self.blk_pos = np.zeros(n, dtype=np.intp)
         self.pos_blk = np.full(n, -1)  # position -> block index
         self.row_blk = np.full(n, -1)  # equation row -> index in R
+        # scratch space of the kernels
+        self._xz, self._y, self._u, self._v = (np.zeros(n) for _ in range(4))
 
     @property
     def X(self) -> np.ndarray:
@@ -132,32 +152,24 @@ class Basis:
         return out
 
     # -- solves with the current basis
-    def _spread(self, xz: np.ndarray, aW: np.ndarray | None) -> np.ndarray:
-        """The full vector by position from its block part ``xz``: ``aW - C_W xz`` at
-        the positions of basic ``w``'s (``aW`` the right-hand side there; None: 0)."""
-        k = self.k
-        y = xz @ self.Ct[:k] if k else np.zeros(self.n)
+    def _solve(self, col: np.ndarray | None, unit: int = -1) -> np.ndarray:
+        """``B⁻¹ col`` (or ``B⁻¹ e_unit``), :func:`~contactlcp.lcp.kernels.block_solve`."""
         out = np.empty(self.n)
-        isw = self.basis < self.n
-        rows = self.basis[isw]
-        out[isw] = -y[rows] if aW is None else aW[rows] - y[rows]
-        out[self.blk_pos[:k]] = xz
+        kernels.block_solve(self._y if col is None else col, unit, self.n, self.k, self._X,
+                            self.Ct, self.R, self.row_blk, self.blk_pos, self.basis, out,
+                            self._xz, self._y)
         return out
 
     def apply_inverse(self, v: np.ndarray) -> np.ndarray:
         """``B⁻¹ v``."""
-        return self._spread(self.X @ v[self.R[: self.k]], v)
+        return self._solve(np.ascontiguousarray(v, dtype=float))
 
     def direction(self, var: int, refine: bool = False) -> np.ndarray:
         """``d = B⁻¹ a_var``: basic values move as ``β - t d`` when ``var = t``.
         ``refine``: one step of iterative refinement, ``d += B⁻¹ (a - B d)`` (about
         2.5 times the work; it makes the decisions of an ill-conditioned path those of
         exact arithmetic far more often)."""
-        if var < self.n:  # a nonbasic w_i: its row is uncovered
-            d = self._spread(self.X[:, self.row_blk[var]].copy(), None)
-        else:
-            col = self.column(var)
-            d = self._spread(self.X @ col[self.R[: self.k]], col)
+        d = self._solve(None, var) if var < self.n else self._solve(self.column(var))
         if refine:
             d += self.apply_inverse(self.column(var) - self._times_current(d))
         return d
@@ -206,92 +218,14 @@ class Basis:
     # -- changes
     def pivot(self, row: int, entering: int, d: np.ndarray, t: float) -> int:
         """``entering`` takes position ``row`` at the value ``t`` (``d = B⁻¹ a_entering``);
-        returns the variable that left. One of four updates of ``X``, O(k²)."""
-        n = self.n
-        leaving = int(self.basis[row])
-        self.beta -= t * d
-        self.beta[row] = t
-        if entering >= n:
-            if leaving < n:
-                self._grow(row, entering, leaving, d)
-            else:
-                self._replace_column(row, entering, d)
-        elif leaving < n:
-            self._replace_row(entering, leaving, d[row])
-        else:
-            self._shrink(row, entering, d[row])
-        self.basis[row] = entering
-        self.row_of[leaving] = -1
-        self.row_of[entering] = row
+        returns the variable that left. One of four updates of ``X``, O(k²)
+        (:func:`~contactlcp.lcp.kernels.pivot`)."""
+        leaving, self.k = kernels.pivot(
+            row, entering, d, t, self.n, self.k, self._X, self.Ct, self.R, self.row_blk,
+            self.blk_pos, self.pos_blk, self.basis, self.row_of, self.beta, self.negMT,
+            self.drive_col, self._u, self._v)
         self.since_refactor += 1
-        return leaving
-
-    def _grow(self, pos: int, entering: int, i: int, d: np.ndarray) -> None:
-        """A z (or the driving variable) replaces ``w_i``: row ``i`` and the entering
-        column join the block; the bordered inverse, with the Schur complement
-        ``s = d[pos]``."""
-        k = self.k
-        X = self._X
-        u = d[self.blk_pos[:k]]
-        s = d[pos]
-        wr = self.Ct[:k, i] @ X[:k, :k]
-        X[:k, :k] += np.outer(u / s, wr)
-        X[:k, k] = -u / s
-        X[k, :k] = -wr / s
-        X[k, k] = 1.0 / s
-        self.Ct[k] = self.column(entering)
-        self.R[k] = i
-        self.row_blk[i] = k
-        self.blk_pos[k] = pos
-        self.pos_blk[pos] = k
-        self.k = k + 1
-
-    def _replace_column(self, pos: int, entering: int, d: np.ndarray) -> None:
-        """A block variable replaces another: a rank-one update of ``X``."""
-        k = self.k
-        X = self._X[:k, :k]
-        j = self.pos_blk[pos]
-        u = d[self.blk_pos[:k]]
-        xj = X[j] / u[j]
-        X -= np.outer(u, xj)
-        X[j] = xj
-        self.Ct[j] = self.column(entering)
-
-    def _replace_row(self, entering: int, leaving: int, dpos: float) -> None:
-        """``w_i`` enters where ``w_l`` leaves: uncovered row ``i`` becomes row ``l``."""
-        k = self.k
-        X = self._X[:k, :k]
-        a = self.row_blk[entering]
-        v = self.Ct[:k, leaving] @ X
-        v[a] -= 1.0
-        X -= np.outer(X[:, a] / -dpos, v)
-        self.R[a] = leaving
-        self.row_blk[leaving] = a
-        self.row_blk[entering] = -1
-
-    def _shrink(self, pos: int, entering: int, dpos: float) -> None:
-        """``w_i`` replaces a block variable: row ``i`` and that column leave the block
-        (both moved to the end first, then the inverse of the smaller block)."""
-        k = self.k
-        last = k - 1
-        X = self._X
-        j = self.pos_blk[pos]
-        a = self.row_blk[entering]
-        if j != last:  # block variable j <-> last
-            X[[j, last], :k] = X[[last, j], :k]
-            self.Ct[[j, last]] = self.Ct[[last, j]]
-            pj, pl = self.blk_pos[j], self.blk_pos[last]
-            self.blk_pos[j], self.blk_pos[last] = pl, pj
-            self.pos_blk[pl], self.pos_blk[pj] = j, last
-        if a != last:  # uncovered row a <-> last
-            X[:k, [a, last]] = X[:k, [last, a]]
-            ra, rl = self.R[a], self.R[last]
-            self.R[a], self.R[last] = rl, ra
-            self.row_blk[rl], self.row_blk[ra] = a, last
-        X[:last, :last] -= np.outer(X[:last, last] / X[last, last], X[last, :last])
-        self.row_blk[entering] = -1
-        self.pos_blk[pos] = -1
-        self.k = last
+        return int(leaving)
 
     def _build(self, basis: np.ndarray) -> bool:
         """Block structure of ``basis`` and ``X`` from an LU of ``C_R``; False when
@@ -410,8 +344,11 @@ class Basis:
         else:
             apply = self.apply_inverse
         x = apply(rhs)
-        for _ in range(2):
-            x += apply(rhs - self.times(basis, x))
-        res = np.abs(rhs - self.times(basis, x)).max()
+        x += apply(rhs - self.times(basis, x))  # one step of refinement always, a second
         scale = np.abs(rhs).max() + np.abs(self.times(basis, np.abs(x))).max()
-        return x if res <= 1e-12 * (scale or 1.0) else None
+        for _ in range(2):                      # when it did not reach round-off
+            res = rhs - self.times(basis, x)
+            if np.abs(res).max() <= 1e-12 * (scale or 1.0):
+                return x
+            x += apply(res)
+        return None

@@ -16,6 +16,8 @@ LCP.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 __all__ = ["twin_array", "opposite_columns", "pass_over", "twin_swap_row"]
@@ -65,7 +67,7 @@ def opposite_columns(M: np.ndarray, rtol: float) -> np.ndarray:
     scale = np.abs(M).max()
     if scale == 0.0:
         return twin
-    h = np.random.default_rng(20261213).standard_normal(n) @ M
+    h = _projection(M.shape[0]) @ M
     order = np.argsort(h)
     pos = np.clip(np.searchsorted(h[order], -h), 0, n - 1)
     best = np.full(n, -1)
@@ -83,6 +85,14 @@ def opposite_columns(M: np.ndarray, rtol: float) -> np.ndarray:
     paired = np.flatnonzero(twin >= 0)
     twin[paired[twin[twin[paired]] != paired]] = -1  # keep mutual pairs only
     return twin
+
+
+@functools.lru_cache(maxsize=8)
+def _projection(n: int) -> np.ndarray:
+    """A fixed random vector of length ``n`` (the same on every run)."""
+    v = np.random.default_rng(20261213).standard_normal(n)
+    v.flags.writeable = False
+    return v
 
 
 def pass_over(twin: np.ndarray, basis: np.ndarray, row_of: np.ndarray, tied: np.ndarray,

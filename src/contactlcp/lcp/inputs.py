@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from contactlcp.lcp.result import SOLVED, LCPResult, Ray, Step
+from contactlcp.lcp.result import SOLVED, LCPResult, Ray
 
 __all__ = ["as_matrix", "as_vector", "as_basis", "pow2", "unscale"]
 
@@ -71,11 +71,8 @@ def unscale(res: LCPResult, z_unit: float, w_unit: float, p_unit: float) -> LCPR
     else:
         res.residual *= max(z_unit, w_unit)
     res.parameter *= p_unit
-    res.history = [
-        Step(s.index, s.parameter * p_unit, s.entering, s.leaving, s.n, s.drive,
-             None if s.z is None else s.z * z_unit)
-        for s in res.history
-    ]
+    if res.record is not None:
+        res.record = res.record.scaled(z_unit, p_unit)
     if res.ray is not None:
         r = res.ray
         res.ray = Ray(r.entering, r.z * z_unit, r.w * w_unit, r.parameter * p_unit, r.drive)

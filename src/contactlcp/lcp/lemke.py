@@ -74,7 +74,7 @@ def _solution(M, q_total, path: Path, basis, algorithm, status, message, paramet
     w = M @ z + q_total
     return LCPResult(z=z, w=w, status=status, message=message, steps=path.steps,
                      residual=float(np.abs(np.minimum(z, w)).max()), algorithm=algorithm,
-                     history=path.history, parameter=float(parameter),
+                     record=path.record(), parameter=float(parameter),
                      load_factor=load_factor, start_steps=start_steps, basis=basis.copy())
 
 
@@ -87,7 +87,7 @@ def _state(M, q_total, path: Path, algorithm, status, message, parameter, load_f
     w = wq if status == SOLVED else path.basis.state_w()
     return LCPResult(z=z, w=w, status=status, message=message, steps=path.steps,
                      residual=float(np.abs(np.minimum(z, wq)).max()), algorithm=algorithm,
-                     history=path.history, parameter=float(parameter),
+                     record=path.record(), parameter=float(parameter),
                      load_factor=load_factor, ray=ray, start_steps=start_steps,
                      basis=path.basis.basis.copy())
 
@@ -413,7 +413,7 @@ def _load_path_scaled(M, q_load, q_fixed, z_start, start, twin, tol, max_steps,
         return _state(M, q_now, path, "load_path", RAY, msg, lam, load_factor=lam, ray=ray,
                       start_steps=start_steps)
     if end.status == RETURNED:
-        top = max((s.parameter for s in path.history), default=0.0)
+        top = float(path.record().parameter.max(initial=0.0))
         msg = (f"The path turned back and returned to load factor 0 after {path.steps} "
                f"pivots (largest load factor reached: {top:.6g}); there is no continuation "
                "to full load along this path (the LCP may have no solution, or several).")

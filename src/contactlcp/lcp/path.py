@@ -17,10 +17,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from contactlcp.lcp import kernels
 from contactlcp.lcp.basis import Basis, one_blas_thread
 from contactlcp.lcp.degeneracy import pass_over, twin_swap_row
 from contactlcp.lcp.ratio import Lexicographic, min_ratio
-from contactlcp.lcp.result import MAX_STEPS, NUMERICAL, RAY, RETURNED, SOLVED, Ray, Status, Step
+from contactlcp.lcp.result import (MAX_STEPS, NUMERICAL, RAY, RETURNED, SOLVED, History, Ray,
+                                   Status)
 
 __all__ = ["Path", "End", "DriveLeaves", "FullLoad", "follow"]
 
@@ -60,7 +62,37 @@ class Path:
         self.progress = progress
         self.drive_unit = drive_unit
         self.steps = 0
-        self.history: list[Step] = []
+        # the history: entering, leaving and the driving variable after each pivot
+        cap = 4 * n + 64
+        self._enter = np.zeros(cap, dtype=np.int64)
+        self._leave = np.zeros(cap, dtype=np.int64)
+        self._param = np.zeros(cap)
+        self._states: dict[int, np.ndarray] = {}
+        # the compiled loop takes the plain steps (kernels.plain_steps); the Python loop
+        # takes every step when a state or a progress call is wanted after each
+        self.compiled = progress is None and not keep_states and not tol.refine
+        self._tied = np.zeros(n, dtype=np.int64)
+
+    def record(self) -> History:
+        """The pivots so far."""
+        k = self.steps
+        return History(self._enter[:k].copy(), self._leave[:k].copy(), self._param[:k].copy(),
+                       self.n, self.drive_name, dict(self._states))
+
+    def _grow_history(self) -> None:
+        cap = 2 * self._enter.size
+        for name in ("_enter", "_leave", "_param"):
+            old = getattr(self, name)
+            new = np.zeros(cap, dtype=old.dtype)
+            new[: old.size] = old
+            setattr(self, name, new)
+
+    def repair(self) -> None:
+        """Feasibility lost beyond tolerance: refactor; should that not restore it, clip
+        the round-off (the final solve recomputes the solution from its basis and
+        re-checks it)."""
+        if not (self.basis.refactor() and self.clean()):
+            np.maximum(self.basis.beta, 0.0, out=self.basis.beta)
 
     def complement(self, var: int) -> int:
         return var + self.n if var < self.n else var - self.n
@@ -101,16 +133,38 @@ class Path:
         """One pivot and its record; returns the leaving variable."""
         leaving = self.basis.pivot(row, entering, d, t)
         self.steps += 1
-        if not self.clean() and not (self.basis.refactor() and self.clean()):
-            # feasibility lost beyond tolerance even after refactoring: clip the round-off
-            # (the final solve recomputes the solution from its basis and re-checks it)
-            np.maximum(self.basis.beta, 0.0, out=self.basis.beta)
-        self.history.append(Step(self.steps, self.drive_value(), entering, leaving, self.n,
-                                 self.drive_name,
-                                 self.basis.state_z() if self.keep_states else None))
+        if not self.clean():
+            self.repair()
+        if self.steps > self._enter.size:
+            self._grow_history()
+        i = self.steps - 1
+        self._enter[i], self._leave[i], self._param[i] = entering, leaving, self.drive_value()
+        if self.keep_states:
+            self._states[self.steps] = self.basis.state_z()
         if self.progress is not None:
             self.progress(self.steps, self.drive_value() * self.drive_unit)
         return leaving
+
+    def plain_steps(self, entering: int, mode: int, max_steps: int) -> tuple[int, int]:
+        """The plain steps from ``entering`` in compiled code (:mod:`kernels`); returns
+        why it stopped and the variable entering next."""
+        b = self.basis
+        n = self.n
+        while True:
+            scratch = np.empty(n)
+            reason, entering, self.steps, b.since_refactor, b.k = kernels.plain_steps(
+                entering, mode, max_steps, self.steps, b.since_refactor, self.refactor_every,
+                n, b.k, b._X, b.Ct, b.R, b.row_blk, b.blk_pos, b.pos_blk, b.basis, b.row_of,
+                b.beta, b.negMT, b.drive_col, self.var_tol, self.tol.zero, self.tol.pivot,
+                self._enter, self._leave, self._param, np.empty(n), self._tied, b._xz,
+                b._y, b._u, b._v, scratch, np.empty(n))
+            if reason == kernels.EXIT_FULL:
+                self._grow_history()
+                continue
+            if reason == kernels.EXIT_DIRTY:
+                self.repair()
+                continue
+            return reason, int(entering)
 
     def ray(self, entering: int, d: np.ndarray) -> Ray:
         n = self.n
@@ -125,6 +179,8 @@ class DriveLeaves:
     """Lemke's stop rule: the path ends when the pre-compression ``p`` leaves the basis
     (at zero within round-off it already solves the LCP). When ``p`` ties with other
     blocking rows it leaves first: the path ends at the first point where it can."""
+
+    mode = 0  # for kernels.plain_steps
 
     def ends_before(self, path: Path, entering: int, d, block) -> End | None:
         if path.drive_value() <= path.var_tol[path.drive]:
@@ -142,6 +198,8 @@ class DriveLeaves:
 class FullLoad:
     """The increasing-load stop rule: the path ends when ``λ`` would pass 1 before (or
     with) the next event; ``λ`` leaving the basis means it came back to 0."""
+
+    mode = 1  # for kernels.plain_steps
 
     def ends_before(self, path: Path, entering: int, d, block) -> End | None:
         r = path.basis.row_of[path.drive]
@@ -172,6 +230,8 @@ def follow(path: Path, entering: int, stop, max_steps: int) -> End:
 def _follow(path: Path, entering: int, stop, max_steps: int) -> End:
     basis = path.basis
     while True:
+        if path.compiled:
+            entering = path.plain_steps(entering, stop.mode, max_steps)[1]
         if path.steps >= max_steps:
             return End(MAX_STEPS)
         if basis.since_refactor >= path.refactor_every:

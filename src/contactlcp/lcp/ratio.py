@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from contactlcp.lcp import kernels
+
 __all__ = ["min_ratio", "Lexicographic"]
 
 
@@ -18,18 +20,11 @@ def min_ratio(beta: np.ndarray, d: np.ndarray, row_tol: np.ndarray, pivot: float
     """Minimum-ratio test for ``β - t d >= 0``: ``(t, tied rows)`` or None (no row blocks).
 
     Entries ``d_i <= pivot * max|d|`` are not pivots. Rows are tied when their values at
-    the minimum step are all within their tolerance ``row_tol`` of zero."""
-    piv = pivot * (np.abs(d).max() or 1.0)
-    cand = np.flatnonzero(d > piv)
-    if cand.size == 0:
-        return None
-    b = np.maximum(beta[cand], 0.0)
-    ratios = b / d[cand]
-    t = float(ratios.min())
-    tied = cand[b - t * d[cand] <= row_tol[cand]]
-    if tied.size == 0:  # can only happen through round-off in the line above
-        tied = cand[[int(np.argmin(ratios))]]
-    return t, tied
+    the minimum step are all within their tolerance ``row_tol`` of zero
+    (:func:`~contactlcp.lcp.kernels.min_ratio`)."""
+    tied = np.empty(d.size, dtype=np.int64)
+    t, m = kernels.min_ratio(beta, d, np.ascontiguousarray(row_tol, dtype=float), pivot, tied)
+    return None if m == 0 else (float(t), tied[:m])
 
 
 class Lexicographic:

@@ -16,7 +16,7 @@ from enum import StrEnum
 
 import numpy as np
 
-__all__ = ["Status", "Tolerances", "Step", "Ray", "LCPResult", "variable_kind",
+__all__ = ["Status", "Tolerances", "Step", "History", "Ray", "LCPResult", "variable_kind",
            "variable_name"]
 
 
@@ -108,6 +108,29 @@ class Step:
         return variable_name(self.leaving, self.n, self.drive)
 
 
+@dataclass
+class History:
+    """The pivots of a path as arrays (cheap to keep; :meth:`steps` gives the records):
+    per pivot the entering and the leaving variable and the path parameter after it;
+    ``states`` the ``z`` after pivot ``i`` (1-based) when they were kept."""
+
+    entering: np.ndarray
+    leaving: np.ndarray
+    parameter: np.ndarray
+    n: int
+    drive: str = "p"
+    states: dict = field(default_factory=dict)
+
+    def steps(self) -> list[Step]:
+        return [Step(i + 1, float(self.parameter[i]), int(self.entering[i]),
+                     int(self.leaving[i]), self.n, self.drive, self.states.get(i + 1))
+                for i in range(self.entering.size)]
+
+    def scaled(self, z_unit: float, p_unit: float) -> "History":
+        return History(self.entering, self.leaving, self.parameter * p_unit, self.n,
+                       self.drive, {i: z * z_unit for i, z in self.states.items()})
+
+
 @dataclass(frozen=True)
 class Ray:
     """Direction of an unbounded edge of the path: along it ``z``, ``w`` and the path
@@ -143,7 +166,8 @@ class LCPResult:
     steps: int
     residual: float
     algorithm: str
-    history: list[Step] = field(default_factory=list)
+    #: the pivots (see :attr:`history` for them as records)
+    record: History | None = None
     #: Final value of the path parameter: ``p`` for lemke, ``lambda`` for load_path.
     parameter: float = 0.0
     #: For load_path: the load factor reached (1.0 when solved; where the path stopped
@@ -160,6 +184,11 @@ class LCPResult:
     @property
     def success(self) -> bool:
         return self.status == SOLVED
+
+    @property
+    def history(self) -> list[Step]:
+        """One :class:`Step` per pivot, in order."""
+        return [] if self.record is None else self.record.steps()
 
     def __repr__(self) -> str:  # short: arrays can be large
         return (
