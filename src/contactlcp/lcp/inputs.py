@@ -36,8 +36,9 @@ def as_vector(v, n: int, name: str) -> np.ndarray:
 
 
 def as_basis(start, n: int) -> np.ndarray | None:
-    """A complementary basis: ``n`` variable numbers, entry ``i`` being ``i`` (``w_i``)
-    or ``n + i`` (``z_i``), as :attr:`LCPResult.basis` of a solved result."""
+    """A complementary basis: ``n`` variable numbers holding, for every ``i``, either
+    ``i`` (``w_i``) or ``n + i`` (``z_i``), in any order (as :attr:`LCPResult.basis` of a
+    solved result). Returned in the canonical order: entry ``i`` is ``i`` or ``n + i``."""
     if start is None:
         return None
     try:
@@ -46,13 +47,19 @@ def as_basis(start, n: int) -> np.ndarray | None:
         raise ValueError(f"start must be a basis of variable numbers: {exc}") from None
     if b.size != n:
         raise ValueError(f"start has {b.size} entries; a basis of this LCP has {n}")
-    i = np.arange(n)
-    bad = (b != i) & (b != i + n)
+    bad = (b < 0) | (b >= 2 * n)
     if bad.any():
         k = int(np.flatnonzero(bad)[0])
-        raise ValueError(f"start[{k}] = {b[k]}: a complementary basis holds {k} (w[{k}]) or "
-                         f"{k + n} (z[{k}]) in row {k}; pass the basis of a solved result")
-    return b
+        raise ValueError(f"start[{k}] = {b[k]}: variable numbers of a complementary basis are "
+                         f"0..{2 * n - 1} (w then z); pass the basis of a solved result")
+    count = np.bincount(b % n, minlength=n)
+    if count.max() > 1:
+        i = int(np.argmax(count))
+        raise ValueError(f"start holds both w[{i}] and z[{i}] (or one twice): a complementary "
+                         "basis has one of each pair; pass the basis of a solved result")
+    out = np.empty(n, dtype=int)
+    out[b % n] = b
+    return out
 
 
 def pow2(x: float) -> float:

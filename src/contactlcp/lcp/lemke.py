@@ -72,10 +72,12 @@ def _solution(M, q_total, path: Path, basis, algorithm, status, message, paramet
     # round-off below the zero tolerance of z is zero (the residual reports what is left)
     z[(z < 0.0) & (z >= -path.var_tol[n])] = 0.0
     w = M @ z + q_total
+    canonical = np.empty(n, dtype=int)  # entry i: i (w_i) or n + i (z_i)
+    canonical[basis % n] = basis
     return LCPResult(z=z, w=w, status=status, message=message, steps=path.steps,
                      residual=float(np.abs(np.minimum(z, w)).max()), algorithm=algorithm,
                      record=path.record(), parameter=float(parameter),
-                     load_factor=load_factor, start_steps=start_steps, basis=basis.copy())
+                     load_factor=load_factor, start_steps=start_steps, basis=canonical)
 
 
 def _state(M, q_total, path: Path, algorithm, status, message, parameter, load_factor=None,

@@ -176,9 +176,9 @@ class LCPResult:
     ray: Ray | None = None
     #: Pivots spent solving the fixed part alone (load_path with a ``q_fixed``).
     start_steps: int = 0
-    #: Final basis: variable numbers, one entry per row. When solved, a complementary
-    #: set (``i`` or ``n + i`` for every ``i``): pass it as ``start=`` to warm-start a
-    #: solve of a nearby problem.
+    #: Final basis: variable numbers, one per position. When solved, the complementary
+    #: set, entry ``i`` being ``i`` (``w_i``) or ``n + i`` (``z_i``): pass it as
+    #: ``start=`` to warm-start a solve of a nearby problem.
     basis: np.ndarray | None = None
 
     @property
