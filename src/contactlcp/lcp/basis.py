@@ -31,7 +31,7 @@ from threadpoolctl import ThreadpoolController
 
 from contactlcp.lcp import kernels
 
-__all__ = ["Basis", "one_blas_thread", "single_blas_thread", "all_blas_threads"]
+__all__ = ["Basis", "one_blas_thread", "single_blas_thread"]
 
 
 @functools.cache
@@ -62,9 +62,9 @@ def _blas_threads(count: int | None):
 
 
 def one_blas_thread():
-    """A step is two level-2 BLAS calls on an n × n array (O(n²), memory-bound): more
-    threads only add synchronisation (measured 5× slower at n = 1000 with two threads).
-    The O(n³) refactorisations get all threads back (:func:`all_blas_threads`)."""
+    """A step is level-2 work (memory-bound): more threads only add synchronisation
+    (measured 5× slower at n = 1000 with two threads), and on a loaded machine a
+    threaded call can take milliseconds instead of microseconds."""
     return _blas_threads(1)
 
 
@@ -78,10 +78,6 @@ def single_blas_thread(func):
         with one_blas_thread():
             return func(*args, **kwargs)
     return wrapper
-
-
-def all_blas_threads():
-    return _blas_threads(None)
 
 
 class Basis:
@@ -278,14 +274,13 @@ class Basis:
         basis = np.asarray(basis)
         B = self.matrix(basis)
         if not np.array_equal(basis, np.arange(self.n)):
-            with all_blas_threads():
-                old = self.basis.copy()
-                if not self._build(basis):
-                    return None
-                cond = np.abs(B).sum(axis=0).max() * self._inverse_norm1()
-                if not cond < max_condition:
-                    self._build(old)
-                    return None
+            old = self.basis.copy()
+            if not self._build(basis):
+                return None
+            cond = np.abs(B).sum(axis=0).max() * self._inverse_norm1()
+            if not cond < max_condition:
+                self._build(old)
+                return None
             return B
         self._build(basis)
         return B
@@ -304,9 +299,10 @@ class Basis:
         return float(max(col_R.max(initial=0.0), 1.0))
 
     def refactor(self) -> bool:
-        """Recompute ``X`` and ``β`` from the basis (against accumulated round-off)."""
-        with all_blas_threads():
-            return self._build(self.basis.copy())
+        """Recompute ``X`` and ``β`` from the basis (against accumulated round-off). On
+        one BLAS thread like the rest: under load a second thread made an LU of
+        k = 300 take 0.18 s instead of 3 ms."""
+        return self._build(self.basis.copy())
 
     # -- a final solve
     def solve(self, basis: np.ndarray, rhs: np.ndarray) -> np.ndarray | None:

@@ -20,6 +20,8 @@ import functools
 
 import numpy as np
 
+from contactlcp.lcp import kernels
+
 __all__ = ["twin_array", "opposite_columns", "pass_over", "twin_swap_row"]
 
 
@@ -98,21 +100,14 @@ def _projection(n: int) -> np.ndarray:
 def pass_over(twin: np.ndarray, basis: np.ndarray, row_of: np.ndarray, tied: np.ndarray,
               entering: int) -> np.ndarray:
     """The tied rows that may leave: without the ``w_j`` whose ``z_j`` has a twin that is
-    basic after this pivot (or is the entering variable), unless all are such."""
+    basic after this pivot (or is the entering variable), unless all are such
+    (:func:`~contactlcp.lcp.kernels.pass_over`)."""
     if tied.size < 2:
         return tied
-    n = twin.size
-    leaving = basis[tied]
-    tw = np.full(tied.size, -1)
-    isw = leaving < n
-    tw[isw] = twin[leaving[isw]]
-    has = tw >= 0
-    twin_var = tw[has] + n
-    free = np.zeros(tied.size, bool)
-    free[has] = (row_of[twin_var] >= 0) | (twin_var == entering)
-    if free.any() and not free.all():
-        return tied[~free]
-    return tied
+    out = np.empty(tied.size, dtype=np.int64)
+    m = kernels.pass_over(twin, basis, row_of, np.ascontiguousarray(tied, dtype=np.int64),
+                          tied.size, entering, out)
+    return out[:m]
 
 
 def twin_swap_row(twin: np.ndarray, row_of: np.ndarray, beta: np.ndarray,

@@ -1,14 +1,16 @@
-"""Compiled kernels of the engine (numba): the block-basis arithmetic and the plain step.
+"""Compiled kernels of the engine (numba): the block-basis arithmetic, the ratio test,
+the tie-break, and the plain step.
 
 Every formula of :class:`~contactlcp.lcp.basis.Basis` (a direction, the four updates of
-the block inverse ``X``) and of the minimum-ratio test lives here once; the Python
-classes call these functions, and :func:`plain_steps` runs them in a compiled loop for
-as long as a step is *plain*: exactly one row blocks, and nothing that a rule of the
-path decides can happen at this step (a tie, a ray, the driving variable leaving or
-ending the path, a refactorisation due, infeasibility beyond round-off). At the first
-step that is not plain it returns without pivoting, and the Python loop
-(:func:`contactlcp.lcp.path.follow`) takes that step with every rule. Both loops make
-the same decisions (a test runs paths both ways and compares them).
+the block inverse ``X``), of the minimum-ratio test, of the pass-over rule and of the
+lexicographic tie-break lives here once; the Python classes call these functions, and
+:func:`plain_steps` runs them in a compiled loop for as long as a step is *plain*:
+nothing that ends or redirects the path can happen at it (no row blocks, the driving
+variable may leave or the path reach its end, a refactorisation is due, feasibility is
+lost beyond round-off). At the first step that is not plain it returns without
+pivoting, and the Python loop (:func:`contactlcp.lcp.path.follow`) takes that step with
+every rule. Both loops make the same decisions (a test runs paths both ways and
+compares them).
 
 Arguments are arrays of the basis (see :class:`~contactlcp.lcp.basis.Basis` for their
 meaning); ``k`` is passed in and returned.
@@ -42,13 +44,10 @@ def block_solve(col, unit, n, k, X, Ct, R, row_blk, blk_pos, basis, out, xz, y):
             for a in range(k):
                 s += X[b, a] * col[R[a]]
             xz[b] = s
-    for j in range(n):
-        y[j] = 0.0
-    for b in range(k):
-        xb = xz[b]
-        if xb != 0.0:
-            for j in range(n):
-                y[j] += xb * Ct[b, j]
+    if k > 0:
+        y[:] = np.dot(xz[:k], Ct[:k])  # BLAS gemv
+    else:
+        y[:] = 0.0
     for p in range(n):
         v = basis[p]
         if v < n:
@@ -108,6 +107,19 @@ def _column(var, n, negMT, drive_col, out):
 
 
 @_jit
+def _row_times_X(Ct, i, X, k, v):
+    """``v = (C_W)_i X``: row ``i`` of the block columns times ``X``, row by row of ``X``
+    (contiguous access)."""
+    for a in range(k):
+        v[a] = 0.0
+    for b in range(k):
+        c = Ct[b, i]
+        if c != 0.0:
+            for a in range(k):
+                v[a] += c * X[b, a]
+
+
+@_jit
 def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis, row_of,
           beta, negMT, drive_col, u, v):
     """``entering`` takes position ``row`` at the value ``t`` (``d = B⁻¹ a_entering``).
@@ -123,11 +135,7 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
         s = d[row]
         for b in range(k):
             u[b] = d[blk_pos[b]] / s
-        for a in range(k):
-            acc = 0.0
-            for b in range(k):
-                acc += Ct[b, i] * X[b, a]
-            v[a] = acc
+        _row_times_X(Ct, i, X, k, v)
         for b in range(k):
             ub = u[b]
             for a in range(k):
@@ -161,11 +169,7 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
         # w_entering enters where w_leaving leaves: uncovered row `entering` becomes
         # row `leaving`
         a0 = row_blk[entering]
-        for a in range(k):
-            acc = 0.0
-            for b in range(k):
-                acc += Ct[b, leaving] * X[b, a]
-            v[a] = acc
+        _row_times_X(Ct, leaving, X, k, v)
         v[a0] -= 1.0
         den = -d[row]
         for b in range(k):
@@ -214,12 +218,19 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
 @_jit
 def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X, Ct, R,
                 row_blk, blk_pos, pos_blk, basis, row_of, beta, negMT, drive_col, var_tol,
-                zero_tol, pivot_tol, hist_enter, hist_leave, hist_param, d, tied, xz, y,
-                u, v, col, row_tol):
+                zero_tol, pivot_tol, lex_tol, twin, has_B0, B0, B0e, hist_enter, hist_leave,
+                hist_param):
     """Plain steps from ``entering`` (see the module docstring); ``mode`` 0: Lemke (the
-    driving variable is ``p``), 1: increasing load (it is ``λ``). Returns ``(reason,
-    entering, steps, since, k)``; the history of the steps taken is in ``hist_*``."""
+    driving variable is ``p``), 1: increasing load (it is ``λ``). Ties are broken as
+    :meth:`contactlcp.lcp.path.Path.choose` does (:func:`pass_over`, then
+    :func:`lex_choose` against the reference ``B0``). Returns ``(reason, entering,
+    steps, since, k)``; the history of the steps taken is in ``hist_*``."""
     drive = 2 * n
+    d, xz, y, u, v = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    col, row_tol, denom, vals = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    tied = np.empty(n, dtype=np.int64)
+    tied2 = np.empty(n, dtype=np.int64)
+    keep = np.empty(n, dtype=np.int64)
     while True:
         if steps >= max_steps:
             return EXIT_LIMIT, entering, steps, since, k
@@ -240,11 +251,19 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
         for p in range(n):
             row_tol[p] = var_tol[basis[p]]
         t, m = min_ratio(beta, d, row_tol, pivot_tol, tied)
-        if m != 1:
+        if m == 0:
             return EXIT_SPECIAL, entering, steps, since, k
-        row = tied[0]
-        if row == dr:
-            return EXIT_SPECIAL, entering, steps, since, k
+        for r in range(m):
+            if tied[r] == dr:  # the driving variable can leave: a stop rule decides
+                return EXIT_SPECIAL, entering, steps, since, k
+        if m == 1:
+            row = tied[0]
+        else:
+            m = pass_over(twin, basis, row_of, tied, m, entering, tied2)
+            for r in range(m):
+                denom[r] = d[tied2[r]]
+            row = lex_choose(tied2, m, denom, lex_tol, n, k, X, Ct, R, basis, pos_blk,
+                             has_B0, B0, B0e, np.empty((m, n)), keep, vals)
         if mode == 1:
             dmax = 0.0
             for p in range(n):
@@ -271,3 +290,105 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
         entering = leaving + n if leaving < n else leaving - n
         if dirty:
             return EXIT_DIRTY, entering, steps, since, k
+
+
+@_jit
+def pass_over(twin, basis, row_of, tied, m, entering, out):
+    """The tied positions that may leave (into ``out``; returns their number): without
+    the ``w_j`` whose ``z_j`` has a twin that is basic after this pivot (or is the
+    entering variable), unless all are such (:func:`contactlcp.lcp.degeneracy.pass_over`)."""
+    n = twin.size
+    free = 0
+    for r in range(m):
+        v = basis[tied[r]]
+        if v < n and twin[v] >= 0:
+            tv = twin[v] + n
+            if row_of[tv] >= 0 or tv == entering:
+                free += 1
+    keep = 0
+    for r in range(m):
+        v = basis[tied[r]]
+        is_free = False
+        if v < n and twin[v] >= 0:
+            tv = twin[v] + n
+            is_free = row_of[tv] >= 0 or tv == entering
+        if free == 0 or free == m or not is_free:
+            out[keep] = tied[r]
+            keep += 1
+    return keep
+
+
+@_jit
+def inverse_row(p, n, k, X, Ct, R, basis, pos_blk, out):
+    """Row ``p`` (a position) of ``B⁻¹`` into ``out``: ``X[b]`` on the uncovered rows for
+    a block variable, ``e_i - (C_W X)_i`` for a basic ``w_i``."""
+    for j in range(n):
+        out[j] = 0.0
+    b = pos_blk[p]
+    if b >= 0:
+        for a in range(k):
+            out[R[a]] = X[b, a]
+    else:
+        i = basis[p]
+        out[i] = 1.0
+        v = np.zeros(k)
+        _row_times_X(Ct, i, X, k, v)
+        for a in range(k):
+            out[R[a]] = -v[a]
+
+
+@_jit
+def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, B0e,
+               W, keep, vals):
+    """The position (of ``rows[:m]``, tied in ``β``) whose row of ``[B⁻¹B₀e, B⁻¹B₀]``
+    divided by ``denom`` is lexicographically smallest (B₀ the identity unless
+    ``has_B0``), columns compared in order, entries within a tolerance of ``lex``
+    relative to the size of the rows equal (:class:`contactlcp.lcp.ratio.Lexicographic`).
+    ``W`` (m × n), ``keep`` and ``vals`` (m) are scratch space."""
+    if m == 1:
+        return rows[0]
+    size = 0.0
+    dmin = np.inf
+    for r in range(m):
+        inverse_row(rows[r], n, k, X, Ct, R, basis, pos_blk, W[r])
+        for j in range(n):
+            size = max(size, abs(W[r, j]))
+        dmin = min(dmin, abs(denom[r]))
+    if has_B0:
+        b0 = 0.0
+        for i in range(n):
+            for j in range(n):
+                b0 = max(b0, abs(B0[i, j]))
+        size *= b0
+    tol = lex * size * n / dmin
+    for r in range(m):
+        keep[r] = r
+    nk = m
+    # the ε e column first, then the columns of B₀ in order
+    for col in range(-1, n):
+        if nk <= 1:
+            break
+        lo, hi = np.inf, -np.inf
+        for s in range(nk):
+            r = keep[s]
+            acc = 0.0
+            if col < 0:
+                for j in range(n):
+                    acc += W[r, j] * (B0e[j] if has_B0 else 1.0)
+            elif has_B0:
+                for j in range(n):
+                    acc += W[r, j] * B0[j, col]
+            else:
+                acc = W[r, col]
+            v = acc / denom[r]
+            vals[s] = v
+            lo, hi = min(lo, v), max(hi, v)
+        if col >= 0 and hi - lo <= tol:
+            continue
+        kept = 0
+        for s in range(nk):
+            if vals[s] <= lo + tol:
+                keep[kept] = keep[s]
+                kept += 1
+        nk = kept
+    return rows[keep[0]]

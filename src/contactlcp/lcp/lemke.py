@@ -234,8 +234,7 @@ def _lemke_on(path: Path, M, q, c, start, max_steps) -> LCPResult:
             "use a covering vector that is positive where q < 0 and non-negative elsewhere")
     # first pivot: p enters at the row that becomes feasible last (lexicographically)
     cand = np.flatnonzero((cover > 0.0) & (at_p0 <= rtol))
-    row = (int(cand[0]) if cand.size == 1 else
-           path.lex.choose(path.basis.inverse_rows(cand), cand, cover[cand], path.tol.lex))
+    row = path.lex.choose(path.basis, cand, cover[cand], path.tol.lex)
     leaving = path.pivot(row, path.drive, -cover, p0)
     end = follow(path, path.complement(leaving), DriveLeaves(), max_steps)
     p = path.drive_value()

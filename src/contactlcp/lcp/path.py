@@ -71,7 +71,6 @@ class Path:
         # the compiled loop takes the plain steps (kernels.plain_steps); the Python loop
         # takes every step when a state or a progress call is wanted after each
         self.compiled = progress is None and not keep_states and not tol.refine
-        self._tied = np.zeros(n, dtype=np.int64)
 
     def record(self) -> History:
         """The pivots so far."""
@@ -125,9 +124,7 @@ class Path:
     def choose(self, tied: np.ndarray, d: np.ndarray, entering: int) -> int:
         """The leaving row among ``tied``: :func:`pass_over`, then lexicographic."""
         rows = pass_over(self.twin, self.basis.basis, self.basis.row_of, tied, entering)
-        if rows.size == 1:
-            return int(rows[0])
-        return self.lex.choose(self.basis.inverse_rows(rows), rows, d[rows], self.tol.lex)
+        return self.lex.choose(self.basis, rows, d[rows], self.tol.lex)
 
     def pivot(self, row: int, entering: int, d: np.ndarray, t: float) -> int:
         """One pivot and its record; returns the leaving variable."""
@@ -150,14 +147,14 @@ class Path:
         why it stopped and the variable entering next."""
         b = self.basis
         n = self.n
+        lex = self.lex
         while True:
-            scratch = np.empty(n)
             reason, entering, self.steps, b.since_refactor, b.k = kernels.plain_steps(
                 entering, mode, max_steps, self.steps, b.since_refactor, self.refactor_every,
                 n, b.k, b._X, b.Ct, b.R, b.row_blk, b.blk_pos, b.pos_blk, b.basis, b.row_of,
                 b.beta, b.negMT, b.drive_col, self.var_tol, self.tol.zero, self.tol.pivot,
-                self._enter, self._leave, self._param, np.empty(n), self._tied, b._xz,
-                b._y, b._u, b._v, scratch, np.empty(n))
+                self.tol.lex, self.twin, lex.has_B0, lex.B0, lex.B0e, self._enter,
+                self._leave, self._param)
             if reason == kernels.EXIT_FULL:
                 self._grow_history()
                 continue

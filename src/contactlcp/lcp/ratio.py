@@ -33,40 +33,26 @@ class Lexicographic:
     def __init__(self, B0: np.ndarray | None = None):
         if B0 is not None and np.array_equal(B0, np.eye(B0.shape[0])):
             B0 = None
-        self.B0 = B0
-        self.B0e = None if B0 is None else B0.sum(axis=1)
+        self.has_B0 = B0 is not None
+        self.B0 = np.zeros((1, 1)) if B0 is None else np.ascontiguousarray(B0)
+        self.B0e = np.zeros(1) if B0 is None else self.B0.sum(axis=1)
 
-    def choose(self, Binv_rows: np.ndarray, rows: np.ndarray, denom: np.ndarray,
-               lex: float) -> int:
-        """Row (of ``rows``, tied in ``β``) whose ``[B⁻¹B₀e, B⁻¹B₀]`` row divided by
-        ``denom`` is lexicographically smallest; ``Binv_rows`` are those rows of ``B⁻¹``.
+    def choose(self, basis, rows: np.ndarray, denom: np.ndarray, lex: float) -> int:
+        """Position (of ``rows``, tied in ``β``) whose ``[B⁻¹B₀e, B⁻¹B₀]`` row divided by
+        ``denom`` is lexicographically smallest (``basis`` a
+        :class:`~contactlcp.lcp.basis.Basis`; :func:`~contactlcp.lcp.kernels.lex_choose`).
 
         The ``ε e`` column comes first: an infinitesimal uniform pre-compression of every
         row (physical: it opens a pair before its friction reserve runs out, and keeps
         the perturbed problem at zero load from having other solutions); then the
         classical terms, which make every tie strict. Entries equal up to round-off
         compare equal: ``lex`` relative to the size of the rows."""
-        if rows.size == 1:
+        m = rows.size
+        if m == 1:
             return int(rows[0])
-        n = Binv_rows.shape[1]
-        B0 = self.B0
-        size = np.abs(Binv_rows).max() * (1.0 if B0 is None else np.abs(B0).max())
-        tol = lex * size * n / np.abs(denom).min()
-        keep = np.arange(rows.size)
-        first = Binv_rows @ (np.ones(n) if B0 is None else self.B0e) / denom
-        keep = keep[first <= first.min() + tol]
-        j0, block = 0, 64
-        while keep.size > 1 and j0 < n:
-            cols = slice(j0, min(j0 + block, n))
-            X = (Binv_rows[keep, cols] if B0 is None else Binv_rows[keep] @ B0[:, cols])
-            X = X / denom[keep, None]
-            while keep.size > 1:
-                spread = X.max(axis=0) - X.min(axis=0)
-                differ = np.flatnonzero(spread > tol)
-                if differ.size == 0:
-                    break
-                col = X[:, differ[0]]
-                sel = col <= col.min() + tol
-                keep, X = keep[sel], X[sel]
-            j0 += block
-        return int(rows[keep[0]])
+        b = basis
+        rows = np.ascontiguousarray(rows, dtype=np.int64)
+        return int(kernels.lex_choose(
+            rows, m, np.ascontiguousarray(denom, dtype=float), lex, b.n, b.k, b._X, b.Ct,
+            b.R, b.basis, b.pos_blk, self.has_B0, self.B0, self.B0e, np.empty((m, b.n)),
+            np.empty(m, dtype=np.int64), np.empty(m)))
