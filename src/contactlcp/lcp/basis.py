@@ -52,13 +52,16 @@ def _blas_threads(count: int | None):
     every library again, ~20 µs, which counts in a solve of n = 100 taking 0.3 ms."""
     libs = _blas_libs()
     old = [lc.num_threads for lc, _ in libs]
+    new = [start if count is None else count for _, start in libs]
     try:
-        for lc, start in libs:
-            lc.set_num_threads(start if count is None else count)
+        for (lc, _), o, n in zip(libs, old, new):
+            if o != n:
+                lc.set_num_threads(n)
         yield
     finally:
-        for (lc, _), n in zip(libs, old):
-            lc.set_num_threads(n)
+        for (lc, _), o, n in zip(libs, old, new):
+            if o != n:
+                lc.set_num_threads(o)
 
 
 def one_blas_thread():
@@ -134,17 +137,11 @@ class Basis:
         return B
 
     def times(self, basis: np.ndarray, x: np.ndarray) -> np.ndarray:
-        """``B x`` for the basis matrix of ``basis`` without forming it (O(n²))."""
-        n = self.n
-        out = np.zeros(n)
-        isw = basis < n
-        out[basis[isw]] += x[isw]
-        isz = (basis >= n) & (basis < 2 * n)
-        if isz.any():
-            out += self.negMT[basis[isz] - n].T @ x[isz]
-        isd = basis == 2 * n
-        if isd.any():
-            out += self.drive_col * x[isd].sum()
+        """``B x`` for the basis matrix of ``basis`` without forming it (O(nk))."""
+        out = np.empty(self.n)
+        kernels.basis_times(np.ascontiguousarray(basis, dtype=np.int64),
+                            np.ascontiguousarray(x, dtype=float), self.n, self.negMT,
+                            self.drive_col, out)
         return out
 
     # -- solves with the current basis

@@ -63,29 +63,10 @@ def opposite_columns(M: np.ndarray, rtol: float) -> np.ndarray:
     """``twin[j] = k`` where column ``k`` of ``M`` is exactly ``-M[:, j]`` (else -1).
 
     Found in O(n²) through a random projection of the columns, then checked entry by
-    entry. Zero columns have no twin."""
-    n = M.shape[1]
-    twin = np.full(n, -1)
-    scale = np.abs(M).max()
-    if scale == 0.0:
-        return twin
-    h = _projection(M.shape[0]) @ M
-    order = np.argsort(h)
-    pos = np.clip(np.searchsorted(h[order], -h), 0, n - 1)
-    best = np.full(n, -1)
-    for shift in (0, -1):  # the nearest of the two neighbours of -h_j in sorted h
-        k = order[np.clip(pos + shift, 0, n - 1)]
-        close = np.abs(h + h[k]) <= 1e-8 * np.abs(h).max()
-        best = np.where((best < 0) & close & (k != np.arange(n)), k, best)
-    j = np.flatnonzero(best >= 0)
-    if j.size:
-        k = best[j]
-        exact = np.abs(M[:, j] + M[:, k]).max(axis=0) <= rtol * scale
-        nonzero = np.abs(M[:, j]).max(axis=0) > rtol * scale
-        ok = exact & nonzero
-        twin[j[ok]] = k[ok]
-    paired = np.flatnonzero(twin >= 0)
-    twin[paired[twin[twin[paired]] != paired]] = -1  # keep mutual pairs only
+    entry (:func:`~contactlcp.lcp.kernels.opposite_columns`). Zero columns have no twin."""
+    M = np.ascontiguousarray(M, dtype=float)
+    twin = np.empty(M.shape[1], dtype=np.int64)
+    kernels.opposite_columns(M, _projection(M.shape[0]) @ M, rtol, twin)
     return twin
 
 

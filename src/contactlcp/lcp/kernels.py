@@ -231,6 +231,8 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
     tied = np.empty(n, dtype=np.int64)
     tied2 = np.empty(n, dtype=np.int64)
     keep = np.empty(n, dtype=np.int64)
+    for p in range(n):  # the zero tolerance by position, kept up to date below
+        row_tol[p] = var_tol[basis[p]]
     while True:
         if steps >= max_steps:
             return EXIT_LIMIT, entering, steps, since, k
@@ -248,8 +250,6 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
         else:
             _column(entering, n, negMT, drive_col, col)
             block_solve(col, -1, n, k, X, Ct, R, row_blk, blk_pos, basis, d, xz, y)
-        for p in range(n):
-            row_tol[p] = var_tol[basis[p]]
         t, m = min_ratio(beta, d, row_tol, pivot_tol, tied)
         if m == 0:
             return EXIT_SPECIAL, entering, steps, since, k
@@ -276,9 +276,10 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
                            basis, row_of, beta, negMT, drive_col, u, v)
         steps += 1
         since += 1
+        row_tol[row] = var_tol[entering]
         dirty = False
         for p in range(n):
-            tol = var_tol[basis[p]]
+            tol = row_tol[p]
             if abs(beta[p]) <= tol:
                 beta[p] = 0.0
             elif beta[p] < 0.0:
@@ -392,3 +393,66 @@ def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, 
                 kept += 1
         nk = kept
     return rows[keep[0]]
+
+
+@_jit
+def basis_times(basis, x, n, negMT, drive_col, out):
+    """``out = B x`` for the basis matrix of ``basis`` (any basis), without forming it."""
+    for i in range(n):
+        out[i] = 0.0
+    for p in range(n):
+        v = basis[p]
+        xp = x[p]
+        if xp == 0.0:
+            continue
+        if v < n:
+            out[v] += xp
+        elif v < 2 * n:
+            for i in range(n):
+                out[i] += xp * negMT[v - n, i]
+        else:
+            for i in range(n):
+                out[i] += xp * drive_col[i]
+
+
+@_jit
+def opposite_columns(M, h, rtol, twin):
+    """``twin[j] = k`` where column ``k`` of ``M`` is exactly ``-M[:, j]`` (``-1``
+    otherwise), candidates found by the projections ``h = g M`` (sorted, then a binary
+    search for ``-h_j``), each then checked entry by entry; zero columns have none, and
+    only mutual pairs are kept (:func:`contactlcp.lcp.degeneracy.opposite_columns`)."""
+    n = M.shape[1]
+    scale = 0.0
+    hmax = 0.0
+    for i in range(M.shape[0]):
+        for j in range(n):
+            scale = max(scale, abs(M[i, j]))
+    for j in range(n):
+        twin[j] = -1
+        hmax = max(hmax, abs(h[j]))
+    if scale == 0.0:
+        return
+    order = np.argsort(h)
+    hs = h[order]
+    close = 1e-8 * hmax
+    for j in range(n):
+        pos = np.searchsorted(hs, -h[j] - close)
+        while pos < n and hs[pos] <= -h[j] + close:
+            k = order[pos]
+            pos += 1
+            if k == j:
+                continue
+            exact, nonzero = True, False
+            for i in range(M.shape[0]):
+                if abs(M[i, j] + M[i, k]) > rtol * scale:
+                    exact = False
+                    break
+                if abs(M[i, j]) > rtol * scale:
+                    nonzero = True
+            if exact and nonzero:
+                twin[j] = k
+                break
+    for j in range(n):
+        k = twin[j]
+        if k >= 0 and twin[k] != j:
+            twin[j] = -1

@@ -42,6 +42,8 @@ from contactlcp.lcp.verdicts import confirmed, verified
 
 __all__ = ["lemke", "load_path"]
 
+DEFAULT = Tolerances()
+
 
 def _var_tol(n: int, tol: Tolerances, scale_q: float, scale_M: float, scale_drive: float):
     """Zero tolerance of every variable: ``w``, ``z``, then the driving variable."""
@@ -162,7 +164,7 @@ def lemke(M, q, covering="ones", *, start=None, twins=None, max_steps: int | Non
     M = as_matrix(M)
     n = M.shape[0]
     q = as_vector(q, n, "q")
-    tol = tolerances or Tolerances()
+    tol = tolerances or DEFAULT
     if isinstance(covering, str):
         if covering != "ones":
             raise ValueError(f"covering = {covering!r}: expected 'ones' or a vector of {n} numbers")
@@ -290,7 +292,7 @@ def load_path(M, q_load, q_fixed=None, *, z_start=None, start=None, twins=None,
     n = M.shape[0]
     q_load = as_vector(q_load, n, "q_load")
     q_fixed = np.zeros(n) if q_fixed is None else as_vector(q_fixed, n, "q_fixed")
-    tol = tolerances or Tolerances()
+    tol = tolerances or DEFAULT
     start = as_basis(start, n)
     twin = twin_array(twins, M)
     max_steps = 50 * n if max_steps is None else int(max_steps)
@@ -316,7 +318,7 @@ def _check_z_start(M, q_fixed, z0) -> None:
     ``R g0 − R g0``, zero up to the round-off of ``R g0``, which can exceed ``max|q|``
     many times (large gaps)."""
     w0 = M @ z0 + q_fixed
-    check = Tolerances().zero
+    check = DEFAULT.zero
     wscale = np.maximum(np.abs(M) @ np.abs(z0), np.abs(q_fixed).max(initial=0.0))
     zscale = max(float(np.abs(z0).max(initial=0.0)), 1.0)
     zbad, wbad = check * zscale, check * np.maximum(wscale, 1.0)

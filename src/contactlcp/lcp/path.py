@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from contactlcp.lcp import kernels
-from contactlcp.lcp.basis import Basis, one_blas_thread
+from contactlcp.lcp.basis import Basis
 from contactlcp.lcp.degeneracy import pass_over, twin_swap_row
 from contactlcp.lcp.ratio import Lexicographic, min_ratio
 from contactlcp.lcp.result import (MAX_STEPS, NUMERICAL, RAY, RETURNED, SOLVED, History, Ray,
@@ -218,13 +218,9 @@ class FullLoad:
 
 
 def follow(path: Path, entering: int, stop, max_steps: int) -> End:
-    """Pivot from ``entering`` until ``stop`` ends the path, a ray, or the step limit
-    (BLAS limited to one thread: see :func:`~contactlcp.lcp.basis.one_blas_thread`)."""
-    with one_blas_thread():
-        return _follow(path, entering, stop, max_steps)
-
-
-def _follow(path: Path, entering: int, stop, max_steps: int) -> End:
+    """Pivot from ``entering`` until ``stop`` ends the path, a ray, or the step limit:
+    the plain steps in the compiled loop (``path.compiled``), every other step here, with
+    the rules of the path."""
     basis = path.basis
     while True:
         if path.compiled:
