@@ -1,0 +1,462 @@
+"""Our Lemke engine against Siconos' ``lcp_lexicolemke`` on the same LCPs.
+
+Compares ``contactlcp.lcp.lemke(M, q, covering="ones")`` (revised method on a dense
+basis inverse, BLAS level 2) with Siconos numerics ``lcp_lexicolemke`` (C, full dense
+tableau ``[q | I | -e | -M]``, lexicographic ratio test; covering vector ``e`` too) on
+
+* random symmetric positive-definite LCPs, ``M = A Aᵀ / n + I``, ``q`` standard normal
+  (about half negative), n = 100, 300, 1000, 2000;
+* contact LCPs of the project's examples: the three plates (method.md §8 example 3) with
+  elements of h = 0.25, 0.125 and 0.0625 m, the block on a block
+  (examples/block_on_block.toml), the two bodies with gaps
+  (examples/two_bodies_gaps.toml) and Hertz line contact with a/h = 20
+  (contactlcp.verify.models.hertz_model(20)).
+
+Columns: ``steps`` our pivots; ``iters`` Siconos' ``iparam[SICONOS_IPARAM_ITER_DONE]``,
+which leaves out the first pivot (the covering variable entering), so on the same path
+``steps = iters + 1``; ``ours [s]`` and ``sic [s]`` the best wall time (seconds) of
+``--repeat`` runs, alternating which solver goes first so that machine noise hits both;
+``ratio`` ours / Siconos; ``err`` :func:`contactlcp.lcp.lcp_error` (relative) of each
+``z`` on the same ``M``, ``q``; ``dz`` ``max|z_ours - z_sic| / max|z_ours|``. Our time is
+the whole ``lemke`` call in this process (setup, path, final solve and verification; the
+data are loaded before); Siconos' is measured in the worker around the
+``lcp_lexicolemke`` call only (the tableau is built inside it).
+
+Siconos is the Debian package python3-siconos (``apt-get install -y python3-siconos``),
+importable only from ``/usr/bin/python3``; it runs in a subprocess,
+benchmarks/siconos_worker.py. Without it the script says so and prints our columns only.
+The LCPs are cached as .npz files in ``$TMPDIR/contactlcp-lcp-vs-siconos`` (``--rebuild``
+builds them again), so a second run spends its time solving.
+
+``--profile`` adds where our time per pivot goes on the random problems of n = 300 and
+1000 (the engine's internals wrapped with timers: the product ``B⁻¹a``, the rank-one
+``dger`` update, the ratio test, the lexicographic tie-breaks, refactorisations, the
+rest of the Python loop). ``--basis`` adds, for the contact problems, the number of
+basic ``z`` variables (basis entries ``n <= k < 2n``) at the end of the path and its mean
+over the path. Both reach into private names of ``contactlcp.lcp.lemke`` (read only:
+the functions are wrapped for the run and restored).
+
+Run (from the repository root):
+
+    PYTHONPATH=src .venv/bin/python benchmarks/lcp_vs_siconos.py [--quick] [--repeat K]
+        [--only NAME ...] [--profile] [--basis] [--rebuild]
+
+``--only`` keeps the problems whose name contains NAME (repeatable). The machine is
+noisy: compare rows of one run, not runs on different days.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import importlib
+import json
+import subprocess
+import tempfile
+import time
+from collections import defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+import contactlcp as cl
+from contactlcp import fem
+from contactlcp.analysis import ContactModel
+from contactlcp.contact import Interface
+from contactlcp.io import load_model
+from contactlcp.lcp import lcp_error, lemke
+from contactlcp.verify.models import hertz_model
+
+ROOT = Path(__file__).resolve().parents[1]
+WORKER = Path(__file__).resolve().with_name("siconos_worker.py")
+SYSTEM_PYTHON = "/usr/bin/python3"
+CACHE = Path(tempfile.gettempdir()) / "contactlcp-lcp-vs-siconos"
+CACHE_VERSION = 1  # bump when a problem's definition changes
+
+
+# --------------------------------------------------------------------------- problems
+def random_spd(n: int, seed: int):
+    """``M = A Aᵀ / n + I``, ``q`` standard normal (as benchmarks/lcp_scaling.py)."""
+    rng = np.random.default_rng([seed, n])
+    A = rng.standard_normal((n, n))
+    return A @ A.T / n + np.eye(n), rng.standard_normal(n)
+
+
+def three_plates(h: float, friction: float = 0.19) -> ContactModel:
+    """contactlcp.examples.three_plates with square elements of side ``h`` (0.25 there)."""
+    model = fem.Model()
+    mat = fem.Material(E=3.5e10, nu=0.27)
+    nx, ny = round(2.0 / h), round(8.0 / h)
+    x0 = 0.0
+    for name in ("left", "middle", "right"):
+        model.add(fem.continuum(name, fem.rectangle(x0, x0 + 2.0, 0.0, 8.0, nx, ny), mat,
+                                element="q4"))
+        model.fix(name, "bottom", "uv")
+        x0 += 2.01
+    top_left = fem.selection.nearest_node(model.body("left"), (0.0, 8.0))
+    model.add_load(fem.NodalLoad("left", [top_left], fx=1.0e8))
+    faces = [Interface("left|middle", "left", "right", "middle", "left", friction=friction),
+             Interface("middle|right", "middle", "right", "right", "left", friction=friction)]
+    return ContactModel(model, faces)
+
+
+def contact(build: Callable[[], ContactModel]):
+    def lcp():
+        prepared = cl.prepare(build())
+        return prepared.lcp.M, prepared.lcp.q
+    return lcp
+
+
+@dataclass
+class Problem:
+    name: str
+    build: Callable[[], tuple]  # () -> (M, q)
+    quick: bool  # part of --quick
+    is_contact: bool
+
+
+def problems(seed: int) -> list[Problem]:
+    out = [Problem(f"spd-{n}", (lambda n=n: random_spd(n, seed)), n <= 300, False)
+           for n in (100, 300, 1000, 2000)]
+    out += [Problem(f"plates-h{h:g}", contact(lambda h=h: three_plates(h)), h >= 0.125, True)
+            for h in (0.25, 0.125, 0.0625)]
+    for name in ("block_on_block", "two_bodies_gaps"):
+        path = ROOT / "examples" / f"{name}.toml"
+        out.append(Problem(name, contact(lambda p=path: load_model(p).contact_model), True, True))
+    out.append(Problem("hertz-a/h20", contact(lambda: hertz_model(20)[0]), True, True))
+    return out
+
+
+def cached(problem: Problem, seed: int, rebuild: bool) -> tuple[np.ndarray, np.ndarray, Path]:
+    """``M, q`` of a problem and the .npz file that holds them (built on first use)."""
+    CACHE.mkdir(parents=True, exist_ok=True)
+    tag = problem.name.replace("/", "") + (f"-seed{seed}" if not problem.is_contact else "")
+    path = CACHE / f"v{CACHE_VERSION}-{tag}.npz"
+    if rebuild or not path.exists():
+        M, q = problem.build()
+        tmp = path.with_suffix(".tmp.npz")
+        np.savez(tmp, M=np.asarray(M, float), q=np.asarray(q, float))
+        tmp.replace(path)
+    data = np.load(path)
+    return data["M"], data["q"], path
+
+
+# --------------------------------------------------------------------------- Siconos
+class Siconos:
+    """The worker process (benchmarks/siconos_worker.py under /usr/bin/python3)."""
+
+    def __init__(self):
+        self.proc = None
+        self.version = None
+        self.why_not = None
+        try:
+            self.proc = subprocess.Popen([SYSTEM_PYTHON, str(WORKER)], stdin=subprocess.PIPE,
+                                         stdout=subprocess.PIPE, text=True)
+        except OSError as exc:
+            self.why_not = f"cannot run {SYSTEM_PYTHON}: {exc}"
+            return
+        hello = self._read()
+        if not hello or not hello.get("ready"):
+            self.why_not = (f"{SYSTEM_PYTHON} cannot import siconos.numerics"
+                            + (f" ({hello['error']})" if hello else ""))
+            self.close()
+        else:
+            self.version = hello["version"]
+
+    @property
+    def available(self) -> bool:
+        return self.proc is not None
+
+    def _read(self):
+        line = self.proc.stdout.readline()
+        return json.loads(line) if line.strip() else None
+
+    def solve(self, npz: Path) -> tuple[dict, np.ndarray]:
+        out = npz.with_name(npz.stem + ".siconos-z.npy")
+        self.proc.stdin.write(json.dumps({"npz": str(npz), "out": str(out)}) + "\n")
+        self.proc.stdin.flush()
+        reply = self._read()
+        if reply is None:
+            raise RuntimeError("the Siconos worker stopped (see its error output above)")
+        return reply, np.load(out)
+
+    def close(self) -> None:
+        if self.proc is not None:
+            with contextlib.suppress(OSError):
+                self.proc.stdin.write("\n")
+                self.proc.stdin.close()
+            self.proc.wait(timeout=30)
+            self.proc = None
+
+
+# --------------------------------------------------------------------------- table
+def compare(problem: Problem, M, q, npz: Path, siconos: Siconos, repeat: int) -> dict:
+    ours_t, sic_t = [], []
+    res = sic = z_sic = None
+    for rep in range(repeat):
+        order = ("ours", "sic") if rep % 2 == 0 else ("sic", "ours")
+        for who in order:
+            if who == "ours":
+                t0 = time.perf_counter()
+                res = lemke(M, q, covering="ones")
+                ours_t.append(time.perf_counter() - t0)
+            elif siconos.available:
+                sic, z_sic = siconos.solve(npz)
+                sic_t.append(sic["seconds"])
+    row = dict(name=problem.name, n=q.size, steps=res.steps, status=res.status,
+               ours=min(ours_t), err=lcp_error(M, q, res.z))
+    if sic is not None:
+        zmax = float(np.abs(res.z).max(initial=0.0))
+        dz = float(np.abs(res.z - z_sic).max(initial=0.0))
+        row.update(iters=sic["iterations"], info=sic["info"], sic=min(sic_t),
+                   sic_err=lcp_error(M, q, z_sic), dz=dz / zmax if zmax > 0 else dz)
+    return row
+
+
+def print_header(with_sic: bool) -> None:
+    cols = f"{'problem':<16} {'n':>5} {'steps':>6}"
+    if with_sic:
+        cols += f" {'iters':>6}"
+    cols += f" {'ours [s]':>9}"
+    if with_sic:
+        cols += f" {'sic [s]':>9} {'ratio':>6}"
+    cols += f" {'err ours':>9}"
+    if with_sic:
+        cols += f" {'err sic':>9} {'dz':>9}"
+    cols += "  status"
+    print(cols)
+    print("-" * len(cols))
+
+
+def print_row(r: dict, with_sic: bool) -> None:
+    line = f"{r['name']:<16} {r['n']:>5} {r['steps']:>6}"
+    if with_sic:
+        line += f" {r['iters']:>6}"
+    line += f" {r['ours']:>9.4f}"
+    if with_sic:
+        line += f" {r['sic']:>9.4f} {r['ours'] / r['sic']:>6.2f}"
+    line += f" {r['err']:>9.1e}"
+    if with_sic:
+        line += f" {r['sic_err']:>9.1e} {r['dz']:>9.1e}"
+    status = r["status"]
+    if with_sic:
+        status += "/" + ("ok" if r["info"] == 0 else f"info={r['info']}")
+    print(line + "  " + status, flush=True)
+
+
+# --------------------------------------------------------------------------- profile
+@contextlib.contextmanager
+def wrapped(targets, loop_key: str, outside: set):
+    """Wrap ``(owner, attribute, key)`` callables with timers for the duration.
+
+    Yields ``{key: [seconds of each call]}``. Calls of keys not in ``outside`` count only
+    while ``loop_key``'s callable runs (the same functions are also called before and
+    after the path loop, e.g. in the final solve). Restores the originals afterwards."""
+    times = defaultdict(list)
+    in_loop = [False]
+    saved = []
+    for owner, attr, key in targets:
+        fn = getattr(owner, attr)
+        saved.append((owner, attr, fn))
+
+        def timer(*args, _fn=fn, _key=key, **kwargs):
+            if _key != loop_key and _key not in outside and not in_loop[0]:
+                return _fn(*args, **kwargs)
+            in_loop[0] |= _key == loop_key
+            t0 = time.perf_counter()
+            try:
+                return _fn(*args, **kwargs)
+            finally:
+                times[_key].append(time.perf_counter() - t0)
+                if _key == loop_key:
+                    in_loop[0] = False
+        setattr(owner, attr, timer)
+    try:
+        yield times
+    finally:
+        for owner, attr, fn in reversed(saved):
+            setattr(owner, attr, fn)
+
+
+def profile(M, q, name: str, runs: int = 5) -> None:
+    """Where the time of one ``lemke`` call goes: the fastest of ``runs`` instrumented
+    runs, in µs per pivot, and the median time of one call of each part (robust to the
+    machine's interruptions, which the totals carry)."""
+    from scipy.linalg.blas import dger
+    from threadpoolctl import threadpool_limits
+
+    engine = importlib.import_module("contactlcp.lcp.lemke")  # the module, not lcp.lemke
+    P = engine._Path
+    n = q.size
+    plain = min(_timed(lambda: lemke(M, q)) for _ in range(runs))
+    targets = [(engine, "_follow_path", "loop"), (P, "direction", "Binv_a"),
+               (engine, "dger", "dger"), (P, "pivot", "pivot"), (engine, "_blocking", "ratio"),
+               (P, "choose", "choose"), (P, "lexmin", "lexmin"), (P, "refactor", "refactor"),
+               (P, "_factor", "factor"), (P, "_load", "load"), (P, "clean", "clean"),
+               (P, "record", "record"), (engine, "_opposite_columns", "twins"),
+               (engine, "_finish", "finish"), (engine, "verified", "verify")]
+    lexmin, ties = P.lexmin, [0]
+
+    def counting_lexmin(self, rows, denom):
+        ties[0] += rows.size > 1  # a real tie: more than one blocking row
+        return lexmin(self, rows, denom)
+
+    best = None
+    for _ in range(runs):
+        P.lexmin, ties[0] = counting_lexmin, 0
+        try:
+            with wrapped(targets, "loop", {"twins", "finish", "verify"}) as times:
+                t0 = time.perf_counter()
+                res = lemke(M, q)
+                total = time.perf_counter() - t0
+        finally:
+            P.lexmin = lexmin
+        if best is None or total < best[0]:
+            best = (total, {k: np.array(v) for k, v in times.items()}, res.steps, ties[0])
+    total, t, steps, nties = best
+    none = np.zeros(0)
+    S = {k: float(t.get(k, none).sum()) for k in (x[2] for x in targets)}
+    rows = [  # label, seconds, key of the calls (count and median)
+        ("B⁻¹a (matrix-vector)", S["Binv_a"], "Binv_a"),
+        ("dger (rank-one update)", S["dger"], "dger"),
+        ("rest of the pivot (β, row)", S["pivot"] - S["dger"], None),
+        ("ratio test", S["ratio"], "ratio"),
+        ("tie-breaks (choose, lexmin)", S["choose"], "choose"),
+        ("refactor: B, LU", S["factor"], "factor"),
+        ("refactor: B⁻¹ from LU", S["load"], "load"),
+        ("refactor: rest, threads", S["refactor"] - S["factor"] - S["load"], None),
+        ("clean + record", S["clean"] + S["record"], None),
+    ]
+    loop = S["loop"]
+    rows.append(("loop overhead (Python)", loop - sum(r[1] for r in rows), None))
+    print(f"\n{name}: n = {n}, {steps} pivots; lemke {plain:.4f} s uninstrumented "
+          f"({1e3 * plain / steps:.3f} ms per pivot), {total:.4f} s instrumented")
+    print(f"  {'part':<30} {'ms':>8} {'µs/pivot':>9} {'% loop':>7} {'calls':>6} "
+          f"{'median µs/call':>15}")
+    for label, sec, key in rows:
+        calls = t.get(key, none) if key else None
+        extra = (f" {calls.size:>6} {1e6 * np.median(calls):>15.1f}"
+                 if calls is not None and calls.size else "")
+        print(f"  {label:<30} {1e3 * sec:>8.2f} {1e6 * sec / steps:>9.1f} "
+              f"{100 * sec / loop:>6.1f}%{extra}")
+    print(f"  {'= the path loop':<30} {1e3 * loop:>8.2f} {1e6 * loop / steps:>9.1f}")
+    outside = [("twin detection", S["twins"]), ("final solve", S["finish"]),
+               ("verification (lcp_error)", S["verify"])]
+    outside.append(("setup: copies, scaling, p enters", total - loop - sum(s for _, s in outside)))
+    for label, sec in outside:
+        print(f"  {label:<30} {1e3 * sec:>8.2f}   (outside the loop)")
+    print(f"  tie-breaks: {nties} of {t.get('lexmin', none).size} choices of the leaving "
+          "row had more than one blocking row")
+    # what the two BLAS kernels cost alone on an n × n array, one thread (as in the loop)
+    B = np.ascontiguousarray(np.random.default_rng(1).standard_normal((n, n)))
+    x, y = np.ones(n), np.full(n, 1e-12)
+    with threadpool_limits(1, user_api="blas"):
+        mv = min(_timed(lambda: B @ x, 20) for _ in range(5)) / 20
+        rk = min(_timed(lambda: dger(-1.0, x, y, a=B.T, overwrite_a=1), 20)
+                 for _ in range(5)) / 20
+    print(f"  the kernels alone, one thread: B @ x {1e6 * mv:.1f} µs ({8e-9 * n * n / mv:.0f} "
+          f"GB/s), dger {1e6 * rk:.1f} µs ({16e-9 * n * n / rk:.0f} GB/s of the n × n array)")
+
+
+def _timed(fn, times: int = 1) -> float:
+    t0 = time.perf_counter()
+    for _ in range(times):
+        fn()
+    return time.perf_counter() - t0
+
+
+def basic_z(M, q, name: str) -> None:
+    """Basic z variables (basis entries n <= k < 2n) along our path and at its end."""
+    engine = importlib.import_module("contactlcp.lcp.lemke")  # the module, not lcp.lemke
+
+    n = q.size
+    counts = []
+    record = engine._Path.record
+
+    def counting_record(self, *args, **kwargs):
+        b = self.basis
+        counts.append(int(np.count_nonzero((b >= n) & (b < 2 * n))))
+        return record(self, *args, **kwargs)
+
+    engine._Path.record = counting_record
+    try:
+        res = lemke(M, q)
+    finally:
+        engine._Path.record = record
+    final = int(np.count_nonzero((res.basis >= n) & (res.basis < 2 * n)))
+    positive = int(np.count_nonzero(res.z > 0))
+    mean = float(np.mean(counts)) if counts else 0.0
+    print(f"{name:<16} {n:>5} {res.steps:>6} {counts[-1] if counts else 0:>9} {final:>9} "
+          f"{positive:>7} {mean:>8.1f} {max(counts, default=0):>6} {100 * mean / n:>6.1f}%")
+
+
+# --------------------------------------------------------------------------- main
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="small problems only")
+    parser.add_argument("--repeat", type=int, default=5, metavar="K",
+                        help="repetitions of each solve; the best time is shown (default 5)")
+    parser.add_argument("--only", action="append", default=[], metavar="NAME",
+                        help="only the problems whose name contains NAME (repeatable)")
+    parser.add_argument("--seed", type=int, default=0, help="of the random problems")
+    parser.add_argument("--profile", action="store_true",
+                        help="also where our time per pivot goes (random SPD, n = 300, 1000)")
+    parser.add_argument("--basis", action="store_true",
+                        help="also the basic z counts along our path (contact problems)")
+    parser.add_argument("--rebuild", action="store_true", help="ignore the cached LCPs")
+    args = parser.parse_args()
+    if args.repeat < 1:
+        parser.error("--repeat must be at least 1")
+
+    chosen = [p for p in problems(args.seed)
+              if (p.quick or not args.quick)
+              and (not args.only or any(s in p.name for s in args.only))]
+    if not chosen:
+        parser.error("no problem matches --only " + " ".join(args.only))
+
+    lemke(np.eye(2), [-1.0, 1.0])  # first call: loads the BLAS controller, not timed
+    siconos = Siconos()
+    if siconos.available:
+        print(f"Siconos {siconos.version} lcp_lexicolemke ({SYSTEM_PYTHON}, worker "
+              f"{WORKER.name}); best of {args.repeat}, alternating which goes first")
+    else:
+        print(f"Siconos not available: {siconos.why_not}.\n"
+              "Install it with `apt-get install -y python3-siconos`; printing our solver only.")
+    with_sic = siconos.available
+    print(f"LCPs cached in {CACHE}\n")
+    print_header(with_sic)
+    data = {}
+    try:
+        for p in chosen:
+            M, q, npz = cached(p, args.seed, args.rebuild)
+            data[p.name] = (M, q)
+            print_row(compare(p, M, q, npz, siconos, args.repeat), with_sic)
+    finally:
+        siconos.close()
+    if with_sic:
+        print("\niters: Siconos' count, without its first pivot (steps = iters + 1 on the "
+              "same path); err: lcp_error of each z; dz: max|z_ours - z_sic| / max|z_ours|")
+
+    if args.profile:
+        print("\nWhere our time goes (timers around the engine's internals; 'loop overhead' "
+              "is the path loop less its timed parts, the timers' own cost included)")
+        for n in (300, 1000):
+            p = next(p for p in problems(args.seed) if p.name == f"spd-{n}")
+            M, q, _ = cached(p, args.seed, False)
+            profile(M, q, p.name)
+
+    if args.basis:
+        print("\nBasic z variables on our path (basis entries n <= k < 2n)")
+        print(f"{'problem':<16} {'n':>5} {'steps':>6} {'path end':>9} {'solution':>9} "
+              f"{'z > 0':>7} {'mean':>8} {'max':>6} {'mean/n':>7}")
+        for p in chosen:
+            if p.is_contact:
+                basic_z(*data[p.name], p.name)
+        print("path end: after the last pivot; solution: the final complementary basis; "
+              "mean, max: over the pivots of the path")
+
+
+if __name__ == "__main__":
+    main()
