@@ -28,21 +28,30 @@ benchmarks/siconos_worker.py. Without it the script says so and prints our colum
 The LCPs are cached as .npz files in ``$TMPDIR/contactlcp-lcp-vs-siconos`` (``--rebuild``
 builds them again), so a second run spends its time solving.
 
-``--profile`` adds where our time per pivot goes on the random problems of n = 300 and
-1000 (the engine's internals wrapped with timers: the product ``B⁻¹a``, the rank-one
-``dger`` update, the ratio test, the lexicographic tie-breaks, refactorisations, the
-rest of the Python loop). ``--basis`` adds, for the contact problems, the number of
-basic ``z`` variables (basis entries ``n <= k < 2n``) at the end of the path and its mean
-over the path. Both reach into private names of ``contactlcp.lcp.lemke`` (read only:
-the functions are wrapped for the run and restored).
+``--profile [N ...]`` adds where our time per pivot goes on the random problems of
+n = 300 and 1000 (or the sizes given): the engine's internals wrapped with timers, in ms
+and µs per pivot (the product ``B⁻¹a``, the rank-one ``dger`` update, the ratio test,
+the lexicographic tie-breaks, the refactorisations, the rest of the Python loop, and
+what lies outside the loop). ``--basis`` adds, for the contact problems, the number of
+basic ``z`` variables (basis entries ``n <= k < 2n``) at the end of the path, its mean
+and maximum over the path. Both reach into private names of ``contactlcp.lcp.lemke``
+(the functions are wrapped for the run and restored; nothing in src/ changes).
+
+``--blas-threads K`` limits our process's BLAS to K threads. By default the engine runs
+the path loop on one thread and everything else (first pivot, refactorisations, final
+solve, verification) on all of them; on a machine whose cores are busy with other work a
+multi-threaded level-2 BLAS call can take milliseconds instead of microseconds, so
+compare with ``--blas-threads 1`` there. Siconos' lexicolemke is plain single-threaded C.
 
 Run (from the repository root):
 
     PYTHONPATH=src .venv/bin/python benchmarks/lcp_vs_siconos.py [--quick] [--repeat K]
-        [--only NAME ...] [--profile] [--basis] [--rebuild]
+        [--only NAME ...] [--profile [N ...]] [--basis] [--blas-threads K] [--rebuild]
 
-``--only`` keeps the problems whose name contains NAME (repeatable). The machine is
-noisy: compare rows of one run, not runs on different days.
+``--only`` keeps the problems whose name contains NAME (repeatable): spd-100 ... spd-2000,
+plates-h0.25, plates-h0.125, plates-h0.0625, block_on_block, two_bodies_gaps,
+hertz-a/h20. ``--quick`` leaves out spd-1000, spd-2000 and plates-h0.0625. The machine
+is noisy: compare rows of one run, not runs on different days.
 """
 
 from __future__ import annotations
@@ -280,10 +289,12 @@ def wrapped(targets, loop_key: str, outside: set):
             setattr(owner, attr, fn)
 
 
-def profile(M, q, name: str, runs: int = 5) -> None:
-    """Where the time of one ``lemke`` call goes: the fastest of ``runs`` instrumented
-    runs, in µs per pivot, and the median time of one call of each part (robust to the
-    machine's interruptions, which the totals carry)."""
+def profile(M, q, name: str, runs: int = 7) -> None:
+    """Where the time of one ``lemke`` call goes, over ``runs`` instrumented runs.
+
+    Each part is shown by the least of its totals over the runs (a part hit by an
+    interruption of the machine in one run is clean in another), in ms and µs per pivot,
+    with its number of calls and the median time of one call."""
     from scipy.linalg.blas import dger
     from threadpoolctl import threadpool_limits
 
@@ -297,57 +308,66 @@ def profile(M, q, name: str, runs: int = 5) -> None:
                (P, "_factor", "factor"), (P, "_load", "load"), (P, "clean", "clean"),
                (P, "record", "record"), (engine, "_opposite_columns", "twins"),
                (engine, "_finish", "finish"), (engine, "verified", "verify")]
+    labels = {  # part: (label, key whose calls are counted)
+        "Binv_a": ("B⁻¹a (matrix-vector)", "Binv_a"),
+        "dger": ("dger (rank-one update)", "dger"),
+        "pivot_rest": ("rest of the pivot (β, row)", None),
+        "ratio": ("ratio test", "ratio"),
+        "choose": ("tie-breaks (choose, lexmin)", "choose"),
+        "factor": ("refactor: B, LU", "factor"),
+        "load": ("refactor: B⁻¹ from LU", "load"),
+        "refactor_rest": ("refactor: rest, threads", None),
+        "bookkeeping": ("clean + record", None),
+        "overhead": ("loop overhead (Python)", None),
+    }
+    outside = {"twins": "twin detection", "finish": "final solve",
+               "verify": "verification (lcp_error)", "setup": "setup: copies, scaling, p enters"}
     lexmin, ties = P.lexmin, [0]
 
     def counting_lexmin(self, rows, denom):
         ties[0] += rows.size > 1  # a real tie: more than one blocking row
         return lexmin(self, rows, denom)
 
-    best = None
+    parts, pooled, totals = defaultdict(list), defaultdict(list), []
     for _ in range(runs):
         P.lexmin, ties[0] = counting_lexmin, 0
         try:
-            with wrapped(targets, "loop", {"twins", "finish", "verify"}) as times:
+            with wrapped(targets, "loop", set(outside)) as times:
                 t0 = time.perf_counter()
                 res = lemke(M, q)
                 total = time.perf_counter() - t0
         finally:
             P.lexmin = lexmin
-        if best is None or total < best[0]:
-            best = (total, {k: np.array(v) for k, v in times.items()}, res.steps, ties[0])
-    total, t, steps, nties = best
-    none = np.zeros(0)
-    S = {k: float(t.get(k, none).sum()) for k in (x[2] for x in targets)}
-    rows = [  # label, seconds, key of the calls (count and median)
-        ("B⁻¹a (matrix-vector)", S["Binv_a"], "Binv_a"),
-        ("dger (rank-one update)", S["dger"], "dger"),
-        ("rest of the pivot (β, row)", S["pivot"] - S["dger"], None),
-        ("ratio test", S["ratio"], "ratio"),
-        ("tie-breaks (choose, lexmin)", S["choose"], "choose"),
-        ("refactor: B, LU", S["factor"], "factor"),
-        ("refactor: B⁻¹ from LU", S["load"], "load"),
-        ("refactor: rest, threads", S["refactor"] - S["factor"] - S["load"], None),
-        ("clean + record", S["clean"] + S["record"], None),
-    ]
-    loop = S["loop"]
-    rows.append(("loop overhead (Python)", loop - sum(r[1] for r in rows), None))
+        totals.append(total)
+        S = defaultdict(float, {k: sum(v) for k, v in times.items()})
+        for k, v in times.items():
+            pooled[k] += v
+        run = {"Binv_a": S["Binv_a"], "dger": S["dger"], "pivot_rest": S["pivot"] - S["dger"],
+               "ratio": S["ratio"], "choose": S["choose"], "factor": S["factor"],
+               "load": S["load"], "refactor_rest": S["refactor"] - S["factor"] - S["load"],
+               "bookkeeping": S["clean"] + S["record"]}
+        run["overhead"] = S["loop"] - sum(run.values())
+        run.update(loop=S["loop"], twins=S["twins"], finish=S["finish"], verify=S["verify"])
+        run["setup"] = total - S["loop"] - S["twins"] - S["finish"] - S["verify"]
+        for k, v in run.items():
+            parts[k].append(v)
+    best = {k: min(v) for k, v in parts.items()}
+    steps, runs_calls = res.steps, {k: len(v) // runs for k, v in pooled.items()}
+    in_loop = sum(best[k] for k in labels)
     print(f"\n{name}: n = {n}, {steps} pivots; lemke {plain:.4f} s uninstrumented "
-          f"({1e3 * plain / steps:.3f} ms per pivot), {total:.4f} s instrumented")
-    print(f"  {'part':<30} {'ms':>8} {'µs/pivot':>9} {'% loop':>7} {'calls':>6} "
-          f"{'median µs/call':>15}")
-    for label, sec, key in rows:
-        calls = t.get(key, none) if key else None
-        extra = (f" {calls.size:>6} {1e6 * np.median(calls):>15.1f}"
-                 if calls is not None and calls.size else "")
-        print(f"  {label:<30} {1e3 * sec:>8.2f} {1e6 * sec / steps:>9.1f} "
-              f"{100 * sec / loop:>6.1f}%{extra}")
-    print(f"  {'= the path loop':<30} {1e3 * loop:>8.2f} {1e6 * loop / steps:>9.1f}")
-    outside = [("twin detection", S["twins"]), ("final solve", S["finish"]),
-               ("verification (lcp_error)", S["verify"])]
-    outside.append(("setup: copies, scaling, p enters", total - loop - sum(s for _, s in outside)))
-    for label, sec in outside:
-        print(f"  {label:<30} {1e3 * sec:>8.2f}   (outside the loop)")
-    print(f"  tie-breaks: {nties} of {t.get('lexmin', none).size} choices of the leaving "
+          f"({1e3 * plain / steps:.3f} ms per pivot), {min(totals):.4f} s instrumented")
+    print(f"  {'part (least over the runs)':<32} {'ms':>8} {'µs/pivot':>9} {'%':>6} "
+          f"{'calls':>6} {'median µs/call':>15}")
+    for k, (label, key) in labels.items():
+        extra = (f" {runs_calls[key]:>6} {1e6 * np.median(pooled[key]):>15.1f}"
+                 if key in pooled else "")
+        print(f"  {label:<32} {1e3 * best[k]:>8.2f} {1e6 * best[k] / steps:>9.1f} "
+              f"{100 * best[k] / in_loop:>5.1f}%{extra}")
+    print(f"  {'= sum, the path loop':<32} {1e3 * in_loop:>8.2f} {1e6 * in_loop / steps:>9.1f}"
+          f"   (least loop time of a run: {1e3 * best['loop']:.2f} ms)")
+    for k, label in outside.items():
+        print(f"  {label:<32} {1e3 * best[k]:>8.2f}   outside the loop")
+    print(f"  tie-breaks: {ties[0]} of {runs_calls.get('lexmin', 0)} choices of the leaving "
           "row had more than one blocking row")
     # what the two BLAS kernels cost alone on an n × n array, one thread (as in the loop)
     B = np.ascontiguousarray(np.random.default_rng(1).standard_normal((n, n)))
@@ -388,8 +408,10 @@ def basic_z(M, q, name: str) -> None:
     final = int(np.count_nonzero((res.basis >= n) & (res.basis < 2 * n)))
     positive = int(np.count_nonzero(res.z > 0))
     mean = float(np.mean(counts)) if counts else 0.0
+    z_out = sum(s.leaving.startswith("z[") for s in res.history)  # pivots where a z left
     print(f"{name:<16} {n:>5} {res.steps:>6} {counts[-1] if counts else 0:>9} {final:>9} "
-          f"{positive:>7} {mean:>8.1f} {max(counts, default=0):>6} {100 * mean / n:>6.1f}%")
+          f"{positive:>7} {mean:>8.1f} {max(counts, default=0):>6} {100 * mean / n:>6.1f}% "
+          f"{z_out:>6}")
 
 
 # --------------------------------------------------------------------------- main
@@ -401,12 +423,27 @@ def main() -> None:
     parser.add_argument("--only", action="append", default=[], metavar="NAME",
                         help="only the problems whose name contains NAME (repeatable)")
     parser.add_argument("--seed", type=int, default=0, help="of the random problems")
-    parser.add_argument("--profile", action="store_true",
-                        help="also where our time per pivot goes (random SPD, n = 300, 1000)")
+    parser.add_argument("--profile", type=int, nargs="*", metavar="N",
+                        help="also where our time per pivot goes, on the random SPD problems "
+                             "of these sizes (default 300 1000)")
     parser.add_argument("--basis", action="store_true",
                         help="also the basic z counts along our path (contact problems)")
     parser.add_argument("--rebuild", action="store_true", help="ignore the cached LCPs")
+    parser.add_argument("--blas-threads", type=int, metavar="K",
+                        help="limit our process's BLAS to K threads (default: the engine's own "
+                             "policy, one thread in the path loop and all threads elsewhere)")
     args = parser.parse_args()
+    if args.profile == []:
+        args.profile = [300, 1000]
+    if args.blas_threads is None:
+        run(args, parser)
+    else:
+        from threadpoolctl import threadpool_limits
+        with threadpool_limits(args.blas_threads, user_api="blas"):
+            run(args, parser)
+
+
+def run(args, parser) -> None:
     if args.repeat < 1:
         parser.error("--repeat must be at least 1")
 
@@ -425,7 +462,9 @@ def main() -> None:
         print(f"Siconos not available: {siconos.why_not}.\n"
               "Install it with `apt-get install -y python3-siconos`; printing our solver only.")
     with_sic = siconos.available
-    print(f"LCPs cached in {CACHE}\n")
+    threads = ("the engine's own BLAS threads" if args.blas_threads is None
+               else f"our BLAS limited to {args.blas_threads} thread(s)")
+    print(f"{threads}; LCPs cached in {CACHE}\n")
     print_header(with_sic)
     data = {}
     try:
@@ -441,21 +480,22 @@ def main() -> None:
 
     if args.profile:
         print("\nWhere our time goes (timers around the engine's internals; 'loop overhead' "
-              "is the path loop less its timed parts, the timers' own cost included)")
-        for n in (300, 1000):
-            p = next(p for p in problems(args.seed) if p.name == f"spd-{n}")
+              "is the path loop less its timed parts,\nthe timers' own cost included)")
+        for n in args.profile:
+            p = Problem(f"spd-{n}", lambda n=n: random_spd(n, args.seed), False, False)
             M, q, _ = cached(p, args.seed, False)
             profile(M, q, p.name)
 
     if args.basis:
         print("\nBasic z variables on our path (basis entries n <= k < 2n)")
         print(f"{'problem':<16} {'n':>5} {'steps':>6} {'path end':>9} {'solution':>9} "
-              f"{'z > 0':>7} {'mean':>8} {'max':>6} {'mean/n':>7}")
+              f"{'z > 0':>7} {'mean':>8} {'max':>6} {'mean/n':>7} {'z out':>6}")
         for p in chosen:
             if p.is_contact:
                 basic_z(*data[p.name], p.name)
         print("path end: after the last pivot; solution: the final complementary basis; "
-              "mean, max: over the pivots of the path")
+              "z > 0: positive entries of the solution;\nmean, max: over the pivots of the "
+              "path; z out: pivots at which a z left the basis")
 
 
 if __name__ == "__main__":
