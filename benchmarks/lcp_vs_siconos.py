@@ -38,10 +38,12 @@ and maximum over the path. Both reach into private names of ``contactlcp.lcp.lem
 (the functions are wrapped for the run and restored; nothing in src/ changes).
 
 ``--blas-threads K`` limits our process's BLAS to K threads. By default the engine runs
-the path loop on one thread and everything else (first pivot, refactorisations, final
-solve, verification) on all of them; on a machine whose cores are busy with other work a
-multi-threaded level-2 BLAS call can take milliseconds instead of microseconds, so
-compare with ``--blas-threads 1`` there. Siconos' lexicolemke is plain single-threaded C.
+the path loop on one thread (its refactorisations too: the "all threads" context inside
+the loop, ``limit(limits=None)``, leaves the limit of one in place) and everything else
+(setup, first pivot, final solve, verification) on all of them; on a machine whose cores
+are busy with other work a multi-threaded level-2 BLAS call can take milliseconds instead
+of microseconds, so compare with ``--blas-threads 1`` there. Siconos' lexicolemke is
+plain single-threaded C.
 
 Run (from the repository root):
 
@@ -431,7 +433,7 @@ def main() -> None:
     parser.add_argument("--rebuild", action="store_true", help="ignore the cached LCPs")
     parser.add_argument("--blas-threads", type=int, metavar="K",
                         help="limit our process's BLAS to K threads (default: the engine's own "
-                             "policy, one thread in the path loop and all threads elsewhere)")
+                             "policy, one thread in the path loop, all threads outside it)")
     args = parser.parse_args()
     if args.profile == []:
         args.profile = [300, 1000]
