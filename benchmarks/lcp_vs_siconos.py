@@ -1,7 +1,7 @@
 """Our Lemke engine against Siconos' ``lcp_lexicolemke`` on the same LCPs.
 
-Compares ``contactlcp.lcp.lemke(M, q, covering="ones")`` (revised method on a dense
-basis inverse, BLAS level 2) with Siconos numerics ``lcp_lexicolemke`` (C, full dense
+Compares ``contactlcp.lcp.lemke(M, q, covering="ones")`` (revised method on the inverse
+of the basis' k × k block of non-identity columns, compiled with numba) with Siconos numerics ``lcp_lexicolemke`` (C, full dense
 tableau ``[q | I | -e | -M]``, lexicographic ratio test; covering vector ``e`` too) on
 
 * random symmetric positive-definite LCPs, ``M = A Aᵀ / n + I``, ``q`` standard normal
@@ -28,22 +28,16 @@ benchmarks/siconos_worker.py. Without it the script says so and prints our colum
 The LCPs are cached as .npz files in ``$TMPDIR/contactlcp-lcp-vs-siconos`` (``--rebuild``
 builds them again), so a second run spends its time solving.
 
-``--profile [N ...]`` adds where our time per pivot goes on the random problems of
-n = 300 and 1000 (or the sizes given): the engine's internals wrapped with timers, in ms
-and µs per pivot (the product ``B⁻¹a``, the rank-one ``dger`` update, the ratio test,
-the lexicographic tie-breaks, the refactorisations, the rest of the Python loop, and
-what lies outside the loop). ``--basis`` adds, for the contact problems, the number of
+``--profile [N ...]`` adds where our time goes on the random problems of n = 300 and
+1000 (or the sizes given), in ms and µs per pivot: the compiled loop of plain steps, the
+steps taken in Python, the refactorisations, twin detection, the final solve, the
+verification and the rest. ``--basis`` adds, for the contact problems, the number of
 basic ``z`` variables (basis entries ``n <= k < 2n``) at the end of the path, its mean
-and maximum over the path. Both reach into private names of ``contactlcp.lcp.lemke``
-(the functions are wrapped for the run and restored; nothing in src/ changes).
+and maximum over the path (read from the history). ``--profile`` wraps internal
+functions of ``contactlcp.lcp`` for the run and restores them.
 
-``--blas-threads K`` limits our process's BLAS to K threads. By default the engine runs
-the path loop on one thread (its refactorisations too: the "all threads" context inside
-the loop, ``limit(limits=None)``, leaves the limit of one in place) and everything else
-(setup, first pivot, final solve, verification) on all of them; on a machine whose cores
-are busy with other work a multi-threaded level-2 BLAS call can take milliseconds instead
-of microseconds, so compare with ``--blas-threads 1`` there. Siconos' lexicolemke is
-plain single-threaded C.
+``--blas-threads K`` limits our process's BLAS to K threads around each call (the engine
+itself runs every solve on one thread). Siconos' lexicolemke is plain single-threaded C.
 
 Run (from the repository root):
 
@@ -292,94 +286,40 @@ def wrapped(targets, loop_key: str, outside: set):
 
 
 def profile(M, q, name: str, runs: int = 7) -> None:
-    """Where the time of one ``lemke`` call goes, over ``runs`` instrumented runs.
-
-    Each part is shown by the least of its totals over the runs (a part hit by an
-    interruption of the machine in one run is clean in another), in ms and µs per pivot,
-    with its number of calls and the median time of one call."""
-    from scipy.linalg.blas import dger
-    from threadpoolctl import threadpool_limits
-
-    engine = importlib.import_module("contactlcp.lcp.lemke")  # the module, not lcp.lemke
-    P = engine._Path
+    """Where the time of one ``lemke`` call goes, over ``runs`` instrumented runs: the
+    compiled loop of plain steps, the steps taken in Python (ties the compiled loop left
+    to it, the end of the path), refactorisations, twin detection, the final solve, the
+    verification, and the rest (input checks, scaling, set-up). Each part is shown by
+    the least of its totals over the runs."""
+    path_mod = importlib.import_module("contactlcp.lcp.path")
+    lemke_mod = importlib.import_module("contactlcp.lcp.lemke")
+    basis_mod = importlib.import_module("contactlcp.lcp.basis")
+    targets = [(path_mod.Path, "plain_steps", "compiled loop"),
+               (path_mod.Path, "pivot", "Python steps"),
+               (basis_mod.Basis, "refactor", "refactorisations"),
+               (lemke_mod, "twin_array", "twin detection"),
+               (lemke_mod, "_solution", "final solve"),
+               (lemke_mod, "verified", "verification")]
     n = q.size
     plain = min(_timed(lambda: lemke(M, q)) for _ in range(runs))
-    targets = [(engine, "_follow_path", "loop"), (P, "direction", "Binv_a"),
-               (engine, "dger", "dger"), (P, "pivot", "pivot"), (engine, "_blocking", "ratio"),
-               (P, "choose", "choose"), (P, "lexmin", "lexmin"), (P, "refactor", "refactor"),
-               (P, "_factor", "factor"), (P, "_load", "load"), (P, "clean", "clean"),
-               (P, "record", "record"), (engine, "_opposite_columns", "twins"),
-               (engine, "_finish", "finish"), (engine, "verified", "verify")]
-    labels = {  # part: (label, key whose calls are counted)
-        "Binv_a": ("B⁻¹a (matrix-vector)", "Binv_a"),
-        "dger": ("dger (rank-one update)", "dger"),
-        "pivot_rest": ("rest of the pivot (β, row)", None),
-        "ratio": ("ratio test", "ratio"),
-        "choose": ("tie-breaks (choose, lexmin)", "choose"),
-        "factor": ("refactor: B, LU", "factor"),
-        "load": ("refactor: B⁻¹ from LU", "load"),
-        "refactor_rest": ("refactor: rest, threads", None),
-        "bookkeeping": ("clean + record", None),
-        "overhead": ("loop overhead (Python)", None),
-    }
-    outside = {"twins": "twin detection", "finish": "final solve",
-               "verify": "verification (lcp_error)", "setup": "setup: copies, scaling, p enters"}
-    lexmin, ties = P.lexmin, [0]
-
-    def counting_lexmin(self, rows, denom):
-        ties[0] += rows.size > 1  # a real tie: more than one blocking row
-        return lexmin(self, rows, denom)
-
-    parts, pooled, totals = defaultdict(list), defaultdict(list), []
+    parts, totals = defaultdict(list), []
     for _ in range(runs):
-        P.lexmin, ties[0] = counting_lexmin, 0
-        try:
-            with wrapped(targets, "loop", set(outside)) as times:
-                t0 = time.perf_counter()
-                res = lemke(M, q)
-                total = time.perf_counter() - t0
-        finally:
-            P.lexmin = lexmin
+        with wrapped(targets, "", {key for _, _, key in targets}) as times:
+            t0 = time.perf_counter()
+            res = lemke(M, q)
+            total = time.perf_counter() - t0
         totals.append(total)
-        S = defaultdict(float, {k: sum(v) for k, v in times.items()})
-        for k, v in times.items():
-            pooled[k] += v
-        run = {"Binv_a": S["Binv_a"], "dger": S["dger"], "pivot_rest": S["pivot"] - S["dger"],
-               "ratio": S["ratio"], "choose": S["choose"], "factor": S["factor"],
-               "load": S["load"], "refactor_rest": S["refactor"] - S["factor"] - S["load"],
-               "bookkeeping": S["clean"] + S["record"]}
-        run["overhead"] = S["loop"] - sum(run.values())
-        run.update(loop=S["loop"], twins=S["twins"], finish=S["finish"], verify=S["verify"])
-        run["setup"] = total - S["loop"] - S["twins"] - S["finish"] - S["verify"]
-        for k, v in run.items():
-            parts[k].append(v)
-    best = {k: min(v) for k, v in parts.items()}
-    steps, runs_calls = res.steps, {k: len(v) // runs for k, v in pooled.items()}
-    in_loop = sum(best[k] for k in labels)
+        spent = 0.0
+        for _, _, key in targets:
+            parts[key].append(sum(times.get(key, [])))
+            spent += parts[key][-1]
+        parts["rest (checks, scaling, set-up)"].append(total - spent)
+    steps = res.steps
     print(f"\n{name}: n = {n}, {steps} pivots; lemke {plain:.4f} s uninstrumented "
-          f"({1e3 * plain / steps:.3f} ms per pivot), {min(totals):.4f} s instrumented")
-    print(f"  {'part (least over the runs)':<32} {'ms':>8} {'µs/pivot':>9} {'%':>6} "
-          f"{'calls':>6} {'median µs/call':>15}")
-    for k, (label, key) in labels.items():
-        extra = (f" {runs_calls[key]:>6} {1e6 * np.median(pooled[key]):>15.1f}"
-                 if key in pooled else "")
-        print(f"  {label:<32} {1e3 * best[k]:>8.2f} {1e6 * best[k] / steps:>9.1f} "
-              f"{100 * best[k] / in_loop:>5.1f}%{extra}")
-    print(f"  {'= sum, the path loop':<32} {1e3 * in_loop:>8.2f} {1e6 * in_loop / steps:>9.1f}"
-          f"   (least loop time of a run: {1e3 * best['loop']:.2f} ms)")
-    for k, label in outside.items():
-        print(f"  {label:<32} {1e3 * best[k]:>8.2f}   outside the loop")
-    print(f"  tie-breaks: {ties[0]} of {runs_calls.get('lexmin', 0)} choices of the leaving "
-          "row had more than one blocking row")
-    # what the two BLAS kernels cost alone on an n × n array, one thread (as in the loop)
-    B = np.ascontiguousarray(np.random.default_rng(1).standard_normal((n, n)))
-    x, y = np.ones(n), np.full(n, 1e-12)
-    with threadpool_limits(1, user_api="blas"):
-        mv = min(_timed(lambda: B @ x, 20) for _ in range(5)) / 20
-        rk = min(_timed(lambda: dger(-1.0, x, y, a=B.T, overwrite_a=1), 20)
-                 for _ in range(5)) / 20
-    print(f"  the kernels alone, one thread: B @ x {1e6 * mv:.1f} µs ({8e-9 * n * n / mv:.0f} "
-          f"GB/s), dger {1e6 * rk:.1f} µs ({16e-9 * n * n / rk:.0f} GB/s of the n × n array)")
+          f"({1e6 * plain / max(steps, 1):.1f} µs per pivot)")
+    print(f"  {'part (least over the runs)':<34} {'ms':>8} {'µs/pivot':>9}")
+    for key, v in parts.items():
+        print(f"  {key:<34} {1e3 * min(v):>8.3f} {1e6 * min(v) / max(steps, 1):>9.1f}")
 
 
 def _timed(fn, times: int = 1) -> float:
@@ -390,27 +330,19 @@ def _timed(fn, times: int = 1) -> float:
 
 
 def basic_z(M, q, name: str) -> None:
-    """Basic z variables (basis entries n <= k < 2n) along our path and at its end."""
-    engine = importlib.import_module("contactlcp.lcp.lemke")  # the module, not lcp.lemke
-
+    """Basic z variables (basis entries n <= k < 2n) along our path and at its end, from
+    the history: a pivot adds one when a z enters in place of a w or of p, and removes
+    one when a w (or p) takes the place of a z."""
     n = q.size
-    counts = []
-    record = engine._Path.record
-
-    def counting_record(self, *args, **kwargs):
-        b = self.basis
-        counts.append(int(np.count_nonzero((b >= n) & (b < 2 * n))))
-        return record(self, *args, **kwargs)
-
-    engine._Path.record = counting_record
-    try:
-        res = lemke(M, q)
-    finally:
-        engine._Path.record = record
+    res = lemke(M, q)
+    counts, k = [], 0
+    for s in res.history:
+        k += (n <= s.entering < 2 * n) - (n <= s.leaving < 2 * n)
+        counts.append(k)
     final = int(np.count_nonzero((res.basis >= n) & (res.basis < 2 * n)))
     positive = int(np.count_nonzero(res.z > 0))
     mean = float(np.mean(counts)) if counts else 0.0
-    z_out = sum(s.leaving.startswith("z[") for s in res.history)  # pivots where a z left
+    z_out = sum(n <= s.leaving < 2 * n for s in res.history)  # pivots where a z left
     print(f"{name:<16} {n:>5} {res.steps:>6} {counts[-1] if counts else 0:>9} {final:>9} "
           f"{positive:>7} {mean:>8.1f} {max(counts, default=0):>6} {100 * mean / n:>6.1f}% "
           f"{z_out:>6}")

@@ -96,7 +96,8 @@ class Basis:
     def __init__(self, M: np.ndarray, b: np.ndarray, drive_col: np.ndarray):
         n = M.shape[0]
         self.n = n
-        self.negMT = np.ascontiguousarray(-M.T)  # row j = column of z_j in A
+        self.negMT = np.empty((n, n))  # row j = column of z_j in A
+        np.negative(M.T, out=self.negMT)
         self.b = b
         self.drive_col = np.ascontiguousarray(drive_col, dtype=float)
         self.basis = np.arange(n)
@@ -233,9 +234,11 @@ class Basis:
         if R.size != pos.size:
             return False
         k = pos.size
+        var = basis[pos]
         Ct = np.empty((k, n))
-        for j, p in enumerate(pos):
-            Ct[j] = self.column(basis[p])
+        isz = var < 2 * n
+        Ct[isz] = self.negMT[var[isz] - n]
+        Ct[~isz] = self.drive_col
         X = np.eye(0)
         if k:
             C_R = np.ascontiguousarray(Ct[:, R].T)

@@ -10,13 +10,15 @@ __all__ = ["as_matrix", "as_vector", "as_basis", "pow2", "unscale"]
 
 
 def as_matrix(M) -> np.ndarray:
+    """``M`` as a float array (not copied when it is one: the solvers never write to it),
+    checked: square, non-empty, finite."""
     try:
-        M = np.array(M, dtype=float)
+        M = np.asarray(M, dtype=float)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"M must be a square array of numbers: {exc}") from None
     if M.ndim != 2 or M.shape[0] != M.shape[1] or M.shape[0] == 0:
         raise ValueError(f"M must be a non-empty square matrix, got shape {M.shape}")
-    if not np.all(np.isfinite(M)):
+    if not (np.isfinite(M.max()) and np.isfinite(M.min())):  # NaN and ±inf propagate
         i, j = np.argwhere(~np.isfinite(M))[0]
         raise ValueError(f"M[{i}, {j}] = {M[i, j]}: every entry of M must be finite")
     return M
