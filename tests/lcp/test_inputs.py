@@ -66,12 +66,20 @@ def test_history_names_variables():
     assert res.z == pytest.approx([0.5, 0.0])
 
 
-def test_progress_is_called_after_every_pivot():
+def test_progress_is_called_at_least_every_64_pivots_and_at_the_end():
     calls = []
     M = np.eye(3) + np.ones((3, 3))
     res = lemke(M, -np.ones(3), progress=lambda k, p: calls.append((k, p)))
-    assert [k for k, _ in calls] == list(range(1, res.steps + 1))
-    assert calls[-1][1] == 0.0  # p reached 0 at the last pivot
+    assert calls[-1] == (res.steps, 0.0)  # p reached 0 at the last pivot
     calls.clear()
     res = load_path(M, -np.ones(3), progress=lambda k, lam: calls.append((k, lam)))
-    assert len(calls) == res.steps
+    assert calls[-1][0] == res.steps
+    # a long path: step counts increase, at most 64 apart, the last one the end
+    rng = np.random.default_rng(3)
+    A = rng.standard_normal((300, 300))
+    calls.clear()
+    res = lemke(A @ A.T / 300 + np.eye(300), -np.abs(rng.standard_normal(300)),
+                progress=lambda k, p: calls.append(k))
+    assert res.steps > 200
+    gaps = np.diff([0] + calls)
+    assert gaps.min() >= 1 and gaps.max() <= 64 and calls[-1] == res.steps

@@ -151,8 +151,8 @@ def lemke(M, q, covering="ones", *, start=None, twins=None, max_steps: int | Non
         recomputation costs as much as about ``n / 10`` pivots; a loss of feasibility
         beyond round-off triggers one at once).
     progress : callable(steps, parameter), optional
-        Called after every pivot with the step count and the path parameter (``p`` or the
-        load factor), e.g. to drive a progress display; it must be cheap.
+        Called with the step count and the path parameter (``p`` or the load factor)
+        at least every 64 pivots and after the last, e.g. to drive a progress display.
 
     Returns
     -------
@@ -176,7 +176,7 @@ def lemke(M, q, covering="ones", *, start=None, twins=None, max_steps: int | Non
     max_steps = 50 * n if max_steps is None else int(max_steps)
     # solve on data normalised by powers of two (exact), so that no decision depends on
     # the units and denormal or huge data cannot overflow; results are scaled back
-    sM, sq = pow2(np.abs(M).max()), pow2(np.abs(q).max())
+    sM, sq = pow2(max(M.max(), -M.min())), pow2(np.abs(q).max())
     Ms, qs = M / sM, q / sq
 
     def attempt(t: Tolerances, warm) -> LCPResult:
@@ -296,7 +296,7 @@ def load_path(M, q_load, q_fixed=None, *, z_start=None, start=None, twins=None,
     start = as_basis(start, n)
     twin = twin_array(twins, M)
     max_steps = 50 * n if max_steps is None else int(max_steps)
-    sM = pow2(np.abs(M).max())
+    sM = pow2(max(M.max(), -M.min()))
     sq = pow2(max(np.abs(q_load).max(), np.abs(q_fixed).max()))
     if z_start is not None:
         z_start = as_vector(z_start, n, "z_start") * (sM / sq)

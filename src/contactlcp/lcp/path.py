@@ -24,7 +24,10 @@ from contactlcp.lcp.ratio import Lexicographic, min_ratio
 from contactlcp.lcp.result import (MAX_STEPS, NUMERICAL, RAY, RETURNED, SOLVED, History, Ray,
                                    Status)
 
-__all__ = ["Path", "End", "DriveLeaves", "FullLoad", "follow"]
+__all__ = ["Path", "End", "DriveLeaves", "FullLoad", "follow", "PROGRESS_BATCH"]
+
+#: with a progress callback, the compiled loop reports after at most this many pivots
+PROGRESS_BATCH = 64
 
 
 @dataclass
@@ -43,7 +46,8 @@ class Path:
 
     ``var_tol`` is the zero tolerance of every variable (``w``, ``z``, drive), ``twin``
     the twin columns (``-1``: none). ``progress(steps, parameter)`` is called after every
-    pivot; ``drive_unit`` converts the driving variable to the caller's units for it."""
+    pivot taken in Python and after every batch of at most :data:`PROGRESS_BATCH`
+    compiled ones; ``drive_unit`` converts the driving variable to the caller's units."""
 
     def __init__(self, M, b, drive_col, drive_name: str, tol, var_tol, twin,
                  refactor_every: int | None = None, keep_states: bool = False,
@@ -69,8 +73,8 @@ class Path:
         self._param = np.zeros(cap)
         self._states: dict[int, np.ndarray] = {}
         # the compiled loop takes the plain steps (kernels.plain_steps); the Python loop
-        # takes every step when a state or a progress call is wanted after each
-        self.compiled = progress is None and not keep_states and not tol.refine
+        # takes every step when a state is wanted after each, or refined directions
+        self.compiled = not keep_states and not tol.refine
 
     def record(self) -> History:
         """The pivots so far."""
@@ -224,7 +228,17 @@ def follow(path: Path, entering: int, stop, max_steps: int) -> End:
     basis = path.basis
     while True:
         if path.compiled:
-            entering = path.plain_steps(entering, stop.mode, max_steps)[1]
+            if path.progress is None:
+                entering = path.plain_steps(entering, stop.mode, max_steps)[1]
+            else:  # in batches, with a progress call after each
+                while True:
+                    before = path.steps
+                    reason, entering = path.plain_steps(
+                        entering, stop.mode, min(max_steps, before + PROGRESS_BATCH))
+                    if path.steps > before:
+                        path.progress(path.steps, path.drive_value() * path.drive_unit)
+                    if reason != kernels.EXIT_LIMIT or path.steps >= max_steps:
+                        break
         if path.steps >= max_steps:
             return End(MAX_STEPS)
         if basis.since_refactor >= path.refactor_every:
