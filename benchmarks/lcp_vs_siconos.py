@@ -67,9 +67,8 @@ from typing import Callable
 import numpy as np
 
 import contactlcp as cl
-from contactlcp import fem
 from contactlcp.analysis import ContactModel
-from contactlcp.contact import Interface
+from contactlcp.examples import three_plates
 from contactlcp.io import load_model
 from contactlcp.lcp import lcp_error, lemke
 from contactlcp.verify.models import hertz_model
@@ -87,24 +86,6 @@ def random_spd(n: int, seed: int):
     rng = np.random.default_rng([seed, n])
     A = rng.standard_normal((n, n))
     return A @ A.T / n + np.eye(n), rng.standard_normal(n)
-
-
-def three_plates(h: float, friction: float = 0.19) -> ContactModel:
-    """contactlcp.examples.three_plates with square elements of side ``h`` (0.25 there)."""
-    model = fem.Model()
-    mat = fem.Material(E=3.5e10, nu=0.27)
-    nx, ny = round(2.0 / h), round(8.0 / h)
-    x0 = 0.0
-    for name in ("left", "middle", "right"):
-        model.add(fem.continuum(name, fem.rectangle(x0, x0 + 2.0, 0.0, 8.0, nx, ny), mat,
-                                element="q4"))
-        model.fix(name, "bottom", "uv")
-        x0 += 2.01
-    top_left = fem.selection.nearest_node(model.body("left"), (0.0, 8.0))
-    model.add_load(fem.NodalLoad("left", [top_left], fx=1.0e8))
-    faces = [Interface("left|middle", "left", "right", "middle", "left", friction=friction),
-             Interface("middle|right", "middle", "right", "right", "left", friction=friction)]
-    return ContactModel(model, faces)
 
 
 def contact(build: Callable[[], ContactModel]):
@@ -125,7 +106,7 @@ class Problem:
 def problems(seed: int) -> list[Problem]:
     out = [Problem(f"spd-{n}", (lambda n=n: random_spd(n, seed)), n <= 300, False)
            for n in (100, 300, 1000, 2000)]
-    out += [Problem(f"plates-h{h:g}", contact(lambda h=h: three_plates(h)), h >= 0.125, True)
+    out += [Problem(f"plates-h{h:g}", contact(lambda h=h: three_plates(h=h)), h >= 0.125, True)
             for h in (0.25, 0.125, 0.0625)]
     for name in ("block_on_block", "two_bodies_gaps"):
         path = ROOT / "examples" / f"{name}.toml"

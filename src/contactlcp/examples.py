@@ -9,20 +9,21 @@ from contactlcp import fem
 __all__ = ["three_plates"]
 
 
-def three_plates(friction: float = 0.19) -> ContactModel:
+def three_plates(friction: float = 0.19, h: float = 0.25) -> ContactModel:
     """The seed's three plates with gaps (method.md §8, example 3).
 
     Three vertical plates 2 m × 8 m side by side with 0.01 m gaps, bases fixed, plane
     stress, E = 3.5e4 MPa, ν = 0.27, t = 1 m, four-node quadrilaterals 0.25 × 0.25 m,
     friction f = 0.19 on both interfaces, a horizontal force of 1e5 kN at the top of the
-    left plate, towards the others. The seed's program needed 142 steps; ANSYS 238
+    left plate, towards the others. ``h`` [m]: the element size (0.25 is the seed's). The seed's program needed 142 steps; ANSYS 238
     iterations.
     """
     model = fem.Model()
     mat = fem.Material(E=3.5e10, nu=0.27)
+    nx, ny = round(2.0 / h), round(8.0 / h)
     x0 = 0.0
     for name in ("left", "middle", "right"):
-        model.add(fem.continuum(name, fem.rectangle(x0, x0 + 2.0, 0.0, 8.0, 8, 32), mat,
+        model.add(fem.continuum(name, fem.rectangle(x0, x0 + 2.0, 0.0, 8.0, nx, ny), mat,
                                 element="q4"))
         model.fix(name, "bottom", "uv")
         x0 += 2.01
