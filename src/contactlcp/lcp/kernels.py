@@ -218,8 +218,8 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
 @_jit
 def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X, Ct, R,
                 row_blk, blk_pos, pos_blk, basis, row_of, beta, negMT, drive_col, var_tol,
-                zero_tol, pivot_tol, lex_tol, twin, has_B0, B0, B0e, hist_enter, hist_leave,
-                hist_param):
+                zero_tol, pivot_tol, lex_tol, twin, has_B0, B0, B0e, order, hist_enter,
+                hist_leave, hist_param):
     """Plain steps from ``entering`` (see the module docstring); ``mode`` 0: Lemke (the
     driving variable is ``p``), 1: increasing load (it is ``λ``). Ties are broken as
     :meth:`contactlcp.lcp.path.Path.choose` does (:func:`pass_over`, then
@@ -263,7 +263,7 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
             for r in range(m):
                 denom[r] = d[tied2[r]]
             row = lex_choose(tied2, m, denom, lex_tol, n, k, X, Ct, R, basis, pos_blk,
-                             has_B0, B0, B0e, np.empty((m, n)), keep, vals)
+                             has_B0, B0, B0e, order, np.empty((m, n)), keep, vals)
         if mode == 1:
             dmax = 0.0
             for p in range(n):
@@ -340,11 +340,12 @@ def inverse_row(p, n, k, X, Ct, R, basis, pos_blk, out):
 
 @_jit
 def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, B0e,
-               W, keep, vals):
+               order, W, keep, vals):
     """The position (of ``rows[:m]``, tied in ``β``) whose row of ``[B⁻¹B₀e, B⁻¹B₀]``
     divided by ``denom`` is lexicographically smallest (B₀ the identity unless
-    ``has_B0``), columns compared in order, entries within a tolerance of ``lex``
-    relative to the size of the rows equal (:class:`contactlcp.lcp.ratio.Lexicographic`).
+    ``has_B0``), the columns of ``B₀`` compared in the order ``order``, entries within a
+    tolerance of ``lex`` relative to the size of the rows equal
+    (:class:`contactlcp.lcp.ratio.Lexicographic`).
     ``W`` (m × n), ``keep`` and ``vals`` (m) are scratch space."""
     if m == 1:
         return rows[0]
@@ -365,10 +366,11 @@ def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, 
     for r in range(m):
         keep[r] = r
     nk = m
-    # the ε e column first, then the columns of B₀ in order
-    for col in range(-1, n):
+    # the ε e column first, then the columns of B₀ in `order`
+    for c in range(-1, n):
         if nk <= 1:
             break
+        col = -1 if c < 0 else order[c]
         lo, hi = np.inf, -np.inf
         for s in range(nk):
             r = keep[s]

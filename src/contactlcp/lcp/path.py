@@ -60,7 +60,7 @@ class Path:
         self.var_tol = var_tol
         self.twin = twin
         self.basis = Basis(M, b, drive_col)
-        self.lex = Lexicographic()
+        self.lex = Lexicographic(twin=twin)
         self.refactor_every = max(100, n // 4) if refactor_every is None else int(refactor_every)
         self.keep_states = keep_states
         self.progress = progress
@@ -121,7 +121,7 @@ class Path:
         B = self.basis.reset(basis, max_condition)
         if B is None:
             return False
-        self.lex = Lexicographic(B)
+        self.lex = Lexicographic(B, np.asarray(basis), self.twin)
         self.clean()
         return True
 
@@ -157,7 +157,7 @@ class Path:
                 entering, mode, max_steps, self.steps, b.since_refactor, self.refactor_every,
                 n, b.k, b._X, b.Ct, b.R, b.row_blk, b.blk_pos, b.pos_blk, b.basis, b.row_of,
                 b.beta, b.negMT, b.drive_col, self.var_tol, self.tol.zero, self.tol.pivot,
-                self.tol.lex, self.twin, lex.has_B0, lex.B0, lex.B0e, self._enter,
+                self.tol.lex, self.twin, lex.has_B0, lex.B0, lex.B0e, lex.order, self._enter,
                 self._leave, self._param)
             if reason == kernels.EXIT_FULL:
                 self._grow_history()

@@ -28,14 +28,38 @@ def min_ratio(beta: np.ndarray, d: np.ndarray, row_tol: np.ndarray, pivot: float
 
 
 class Lexicographic:
-    """Lexicographic tie-break against a reference basis ``B₀`` (None: the identity)."""
+    """Lexicographic tie-break against a reference basis ``B₀`` (the matrix of the
+    variables ``reference``; None: the identity, all ``w``), its columns taken in the
+    order :attr:`order`: those of the friction reserves (a ``w_j`` whose ``z_j`` has a
+    twin) first, then the others.
 
-    def __init__(self, B0: np.ndarray | None = None):
+    That order decides the tie that the rows of eq. (8) make exactly: for a pair slipping
+    in ``-t`` (``x_t⁻ = 0``) they give ``x_t⁺ = 2a x_n + 2(1 − a) ε`` with
+    ``a = f / max(1, f)``, so the ``ε e`` term opens the pair first for ``f < 1`` but
+    ties for ``f ≥ 1``. The next term that differs between the two rows is the column of
+    the pair's own reserve (coefficient +1: the normal force reaches zero first, the pair
+    opens) or of its normal force (−2a: the reserve runs out first, and the pair's free
+    slip is then a spurious ray). Reserves first makes the lexicographic rule itself open
+    the pair; in the natural order the pass-over rule had to overrule it (measured on
+    the load-path campaign: in 4256 of 12375 ties, each time leaving the lexicographic
+    order; 7 with this order)."""
+
+    def __init__(self, B0: np.ndarray | None = None, reference: np.ndarray | None = None,
+                 twin: np.ndarray | None = None):
         if B0 is not None and np.array_equal(B0, np.eye(B0.shape[0])):
             B0 = None
         self.has_B0 = B0 is not None
         self.B0 = np.zeros((1, 1)) if B0 is None else np.ascontiguousarray(B0)
         self.B0e = np.zeros(1) if B0 is None else self.B0.sum(axis=1)
+        n = twin.size if twin is not None else (0 if B0 is None else B0.shape[0])
+        ref = np.arange(n) if reference is None else np.asarray(reference)
+        reserve = ref < n
+        if twin is not None:
+            reserve[reserve] = twin[ref[reserve]] >= 0
+        else:
+            reserve[:] = False
+        self.order = np.concatenate([np.flatnonzero(reserve),
+                                     np.flatnonzero(~reserve)]).astype(np.int64)
 
     def choose(self, basis, rows: np.ndarray, denom: np.ndarray, lex: float) -> int:
         """Position (of ``rows``, tied in ``β``) whose ``[B⁻¹B₀e, B⁻¹B₀]`` row divided by
@@ -54,5 +78,5 @@ class Lexicographic:
         rows = np.ascontiguousarray(rows, dtype=np.int64)
         return int(kernels.lex_choose(
             rows, m, np.ascontiguousarray(denom, dtype=float), lex, b.n, b.k, b._X, b.Ct,
-            b.R, b.basis, b.pos_blk, self.has_B0, self.B0, self.B0e, np.empty((m, b.n)),
-            np.empty(m, dtype=np.int64), np.empty(m)))
+            b.R, b.basis, b.pos_blk, self.has_B0, self.B0, self.B0e, self.order,
+            np.empty((m, b.n)), np.empty(m, dtype=np.int64), np.empty(m)))
