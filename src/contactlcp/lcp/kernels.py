@@ -218,8 +218,8 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
 @_jit
 def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X, Ct, R,
                 row_blk, blk_pos, pos_blk, basis, row_of, beta, negMT, drive_col, var_tol,
-                zero_tol, pivot_tol, lex_tol, twin, has_B0, B0, B0e, order, hist_enter,
-                hist_leave, hist_param):
+                zero_tol, pivot_tol, lex_tol, twin, has_B0, B0, B0e, absB0e, B0max, order,
+                hist_enter, hist_leave, hist_param):
     """Plain steps from ``entering`` (see the module docstring); ``mode`` 0: Lemke (the
     driving variable is ``p``), 1: increasing load (it is ``λ``). Ties are broken as
     :meth:`contactlcp.lcp.path.Path.choose` does (:func:`pass_over`, then
@@ -263,7 +263,8 @@ def plain_steps(entering, mode, max_steps, steps, since, refactor_every, n, k, X
             for r in range(m):
                 denom[r] = d[tied2[r]]
             row = lex_choose(tied2, m, denom, lex_tol, n, k, X, Ct, R, basis, pos_blk,
-                             has_B0, B0, B0e, order, np.empty((m, n)), keep, vals)
+                             has_B0, B0, B0e, absB0e, B0max, order, np.empty((m, n)),
+                             keep, vals)
         if mode == 1:
             dmax = 0.0
             for p in range(n):
@@ -340,29 +341,29 @@ def inverse_row(p, n, k, X, Ct, R, basis, pos_blk, out):
 
 @_jit
 def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, B0e,
-               order, W, keep, vals):
+               absB0e, B0max, order, W, keep, vals):
     """The position (of ``rows[:m]``, tied in ``β``) whose row of ``[B⁻¹B₀e, B⁻¹B₀]``
     divided by ``denom`` is lexicographically smallest (B₀ the identity unless
-    ``has_B0``), the columns of ``B₀`` compared in the order ``order``, entries within a
-    tolerance of ``lex`` relative to the size of the rows equal
-    (:class:`contactlcp.lcp.ratio.Lexicographic`).
-    ``W`` (m × n), ``keep`` and ``vals`` (m) are scratch space."""
+    ``has_B0``; ``absB0e = |B₀| e``, ``B0max = max|B₀|``), the columns of ``B₀`` compared
+    in the order ``order`` (:class:`contactlcp.lcp.ratio.Lexicographic`).
+
+    Entries equal up to round-off compare equal: each row's entries carry an error of
+    ``lex`` times the size of that row of ``B⁻¹`` (times ``B₀``) over its own pivot, and
+    two entries are equal when they differ by no more than both errors together. (One
+    tolerance for all rows, from the largest entry times n over the smallest pivot,
+    reached 6 where the entries were 1 … 1e5 in the Hertz models: every row then
+    compared equal and the first by index was taken.) ``W`` (m × n), ``keep`` and
+    ``vals`` (m) are scratch space."""
     if m == 1:
         return rows[0]
-    size = 0.0
-    dmin = np.inf
+    err = np.empty(m)
     for r in range(m):
         inverse_row(rows[r], n, k, X, Ct, R, basis, pos_blk, W[r])
+        a = 0.0
         for j in range(n):
-            size = max(size, abs(W[r, j]))
-        dmin = min(dmin, abs(denom[r]))
-    if has_B0:
-        b0 = 0.0
-        for i in range(n):
-            for j in range(n):
-                b0 = max(b0, abs(B0[i, j]))
-        size *= b0
-    tol = lex * size * n / dmin
+            a += abs(W[r, j]) * (absB0e[j] if has_B0 else 1.0)
+        # the first term's allowance, |B⁻¹| |B₀| e; the others' below
+        vals[r] = lex * a / abs(denom[r])
     for r in range(m):
         keep[r] = r
     nk = m
@@ -371,7 +372,16 @@ def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, 
         if nk <= 1:
             break
         col = -1 if c < 0 else order[c]
-        lo, hi = np.inf, -np.inf
+        if c == 0:  # from here on each row's allowance for one column of B₀
+            for s in range(nk):
+                r = keep[s]
+                a = 0.0
+                for j in range(n):
+                    a += abs(W[r, j])
+                err[r] = lex * a * (B0max if has_B0 else 1.0) / abs(denom[r])
+        low = -1
+        lo = np.inf
+        v_of = np.empty(nk)
         for s in range(nk):
             r = keep[s]
             acc = 0.0
@@ -384,13 +394,21 @@ def lex_choose(rows, m, denom, lex, n, k, X, Ct, R, basis, pos_blk, has_B0, B0, 
             else:
                 acc = W[r, col]
             v = acc / denom[r]
-            vals[s] = v
-            lo, hi = min(lo, v), max(hi, v)
-        if col >= 0 and hi - lo <= tol:
+            v_of[s] = v
+            if v < lo:
+                lo, low = v, s
+        allowance = vals if col < 0 else err
+        rl = keep[low]
+        differ = False
+        for s in range(nk):
+            if v_of[s] - lo > allowance[keep[s]] + allowance[rl]:
+                differ = True
+                break
+        if not differ:
             continue
         kept = 0
         for s in range(nk):
-            if vals[s] <= lo + tol:
+            if v_of[s] - lo <= allowance[keep[s]] + allowance[rl]:
                 keep[kept] = keep[s]
                 kept += 1
         nk = kept

@@ -157,8 +157,8 @@ class Path:
                 entering, mode, max_steps, self.steps, b.since_refactor, self.refactor_every,
                 n, b.k, b._X, b.Ct, b.R, b.row_blk, b.blk_pos, b.pos_blk, b.basis, b.row_of,
                 b.beta, b.negMT, b.drive_col, self.var_tol, self.tol.zero, self.tol.pivot,
-                self.tol.lex, self.twin, lex.has_B0, lex.B0, lex.B0e, lex.order, self._enter,
-                self._leave, self._param)
+                self.tol.lex, self.twin, lex.has_B0, lex.B0, lex.B0e, lex.absB0e, lex.B0max,
+                lex.order, self._enter, self._leave, self._param)
             if reason == kernels.EXIT_FULL:
                 self._grow_history()
                 continue

@@ -51,6 +51,8 @@ class Lexicographic:
         self.has_B0 = B0 is not None
         self.B0 = np.zeros((1, 1)) if B0 is None else np.ascontiguousarray(B0)
         self.B0e = np.zeros(1) if B0 is None else self.B0.sum(axis=1)
+        self.absB0e = np.zeros(1) if B0 is None else np.abs(self.B0).sum(axis=1)
+        self.B0max = 1.0 if B0 is None else float(np.abs(self.B0).max())
         n = twin.size if twin is not None else (0 if B0 is None else B0.shape[0])
         ref = np.arange(n) if reference is None else np.asarray(reference)
         reserve = ref < n
@@ -78,5 +80,6 @@ class Lexicographic:
         rows = np.ascontiguousarray(rows, dtype=np.int64)
         return int(kernels.lex_choose(
             rows, m, np.ascontiguousarray(denom, dtype=float), lex, b.n, b.k, b._X, b.Ct,
-            b.R, b.basis, b.pos_blk, self.has_B0, self.B0, self.B0e, self.order,
+            b.R, b.basis, b.pos_blk, self.has_B0, self.B0, self.B0e, self.absB0e,
+            self.B0max, self.order,
             np.empty((m, b.n)), np.empty(m, dtype=np.int64), np.empty(m)))
