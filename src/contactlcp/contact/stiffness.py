@@ -220,6 +220,28 @@ def _saddle_failure(system: LinearSystem, pairs: Pairs, B) -> str:
             "model has an internal mechanism; check duplicated pairs, normals and hinges")
 
 
+def _floating_null_space(R: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """``R`` with ``R V = 0`` exactly, ``V`` (links × k) the dislocations of the rigid
+    motions the supports leave free (``B T``, one column per floating mode).
+
+    A free rigid motion strains nothing, so it costs no link force: ``R V = 0`` in exact
+    arithmetic. Computed, ``R V`` is round-off of the stiffest body's stiffness (measured
+    ``|R V| / |R|`` from 5e-14 for the Hertz blocks to 1e-7 at a modulus ratio of 4e8),
+    and the LCP sees it as data: the zero-load motions of a floating body (a roller
+    rolling on its contact, a block dropping onto its support) get a load rate or a
+    stiffness of that size, with a sign set by round-off, which the pivoting then obeys
+    (the increasing-load path turned back at zero load, or ran to full load along a
+    free motion of a body as if it were stiff). The orthogonal projection ``P R P``
+    (``P = I − Q Qᵀ``, ``Q`` an orthonormal basis of ``V``) removes exactly that part:
+    the exact ``R`` is unchanged by it, so the error is only reduced."""
+    if V.size == 0 or not np.any(V):
+        return R
+    Q, _ = np.linalg.qr(V)
+    RQ = R @ Q
+    R = R - RQ @ Q.T - Q @ RQ.T + Q @ ((Q.T @ RQ) @ Q.T)
+    return 0.5 * (R + R.T)
+
+
 def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
     """Factorize the basic system and compute ``R`` and ``R_F``."""
     dofmap = system.dofs
@@ -268,6 +290,7 @@ def basic_system(system: LinearSystem, pairs: Pairs) -> BasicSystem:
         for j0 in starts:
             column_block(j0)
     R = 0.5 * (R + R.T)  # symmetric in exact arithmetic
+    R = _floating_null_space(R, (Bf @ modes.T).toarray())
     rhs_f = solver.rhs(rhs_u, -d_fixed, modes.T.T @ system.f[free])
     R_F = solver.split(solver.solve(rhs_f), nf)[2]
     if not (np.all(np.isfinite(R)) and np.all(np.isfinite(R_F))):
