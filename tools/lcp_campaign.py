@@ -19,7 +19,8 @@ algorithms, so each verdict is the algorithm's own. Families (random cases):
 * ``base`` -- a block on a rigid base, same axes;
 * ``tip`` -- a tall block pushed sideways at its top, near the tipping and sliding limits;
 * ``fuzzgen`` -- a valid model of the model-file fuzzer (``tests/fuzz_models_gen.py``,
-  small meshes: stacks, plates, beams, Tresca, rotated geometry …).
+  small meshes: stacks, plates, beams, Tresca, rotated geometry …), drawn again while
+  its moduli are more than 1e9 apart.
 
 plus the fixed families ``hertz`` (cases ``H10 … H60``) and ``mindlin`` (``M10 … M60``):
 the Hertz line contact of ``contactlcp.verify.models`` with friction 0.3 and a
@@ -153,7 +154,12 @@ def _random_case(seed: int, k: int):
     if family == "fuzzgen":
         from contactlcp.io.model_file import loads
         from tests.fuzz_models_gen import RandomChooser, generate
-        case = generate(RandomChooser(seed * 1_000_003 + k), small=True, broken=False)
+        # the fuzzer's moduli go up to 1e12 apart; the campaign's axis is 1 … 1e9
+        for attempt in range(50):
+            case = generate(RandomChooser(seed * 1_000_003 + k if attempt == 0 else
+                                          f"{seed}-{k}-{attempt}"), small=True, broken=False)
+            if case.params.get("E_ratio_log10", 0.0) <= 9.0:
+                break
         mf = loads(case.text, f"fuzzgen-{seed}-{k}")
         params = {"family": "fuzzgen", "sub": case.family}
         for key in ("E_ratio_log10", "n_cells", "frictions", "friction", "gaps", "regime"):
