@@ -123,6 +123,24 @@ def _expand(x: np.ndarray, pairs: Pairs, with_limit: bool) -> np.ndarray:
     return np.concatenate([x[:m], fn + bt + rr, fn - bt + rr])
 
 
+def _gap_forces(R_n: np.ndarray, g0: np.ndarray) -> np.ndarray:
+    """``R_n g0`` (the link forces of closing every gap) with the entries that are round-off
+    set to zero: those within the bound ``m u (|R_n| |g0|)`` of a matrix-vector product.
+
+    When the gaps are a free rigid motion of a body (a block floating at a uniform gap),
+    ``R g0`` is zero exactly (``R V = 0``, :func:`~contactlcp.contact.stiffness.basic_system`)
+    but computed it is round-off of ``|R| |g0|``; with gaps far larger than the elastic
+    displacements that exceeds every tolerance relative to the loads (a beam floating
+    1.7e-5 m above a block under its own weight: 7.6e-10 of ``max|q_load|``), and the
+    increasing-load algorithm then solved the LCP of that round-off for its start and
+    ended on a "ray at zero load"."""
+    x = R_n @ g0
+    m = g0.size
+    noise = m * float(np.finfo(float).eps) * (np.abs(R_n) @ np.abs(g0))
+    x[np.abs(x) <= noise] = 0.0
+    return x
+
+
 def contact_lcp(R: np.ndarray, R_F: np.ndarray, pairs: Pairs) -> ContactLCP:
     """Build ``M``, ``q_load``, ``q_fixed`` of eqs. (1), (2), (8), (9) for all pairs."""
     m = pairs.m
@@ -130,7 +148,7 @@ def contact_lcp(R: np.ndarray, R_F: np.ndarray, pairs: Pairs) -> ContactLCP:
     rows = _expand(R, pairs, False)                  # (m + 2 m_t) × links
     M = np.hstack([rows[:, :m], rows[:, m:], -rows[:, m:]])
     q_load = _expand(R_F, pairs, False)
-    q_fixed = _expand(-R[:, :m] @ pairs.g0, pairs, True)
+    q_fixed = _expand(-_gap_forces(R[:, :m], pairs.g0), pairs, True)
     # the covering (1, max(1, f), max(1, f)) of the reserves f x_n ± x_t: 1 on the rows
     # divided by max(1, f)
     covering = np.ones(m + 2 * tan.size)
