@@ -321,11 +321,17 @@ def run_case(seed: int, case, save_lcp: str | None = None) -> dict:
         row[f"{key}_status"] = _status(res)
         row[f"{key}_steps"] = res.steps
         row[f"{key}_msg"] = res.message[:300]
-        forces[key] = _forces(res)
+        forces[key] = (_forces(res), res.lcp_result.w)
     if row.get("c_status") == "solved" and row.get("l_status") == "solved":
-        a, b = forces["c"], forces["l"]
-        scale = max(np.abs(a).max(initial=0.0), np.abs(b).max(initial=0.0))
-        row["force_rel_diff"] = float(np.abs(a - b).max(initial=0.0) / scale) if scale > 0 else 0.0
+        # the forces of the result (the final working scheme solved again in the
+        # finite-element space) against the largest force, and the LCP's own
+        # w = (x_n, x_t⁺, x_t⁻) against the LCP's scale max(|w|, |q|) (w of pairs that are
+        # all open is round-off of q, e.g. of R g0 with large gaps)
+        q_scale = float(np.abs(prep.lcp.q).max(initial=0.0))
+        for (i, name, floor) in ((0, "force_rel_diff", 0.0), (1, "lcp_w_rel_diff", q_scale)):
+            a, b = forces["c"][i], forces["l"][i]
+            scale = max(np.abs(a).max(initial=0.0), np.abs(b).max(initial=0.0), floor)
+            row[name] = float(np.abs(a - b).max(initial=0.0) / scale) if scale > 0 else 0.0
     return row
 
 
@@ -371,6 +377,12 @@ def summary(rows: list[dict], seed: int, seconds: float) -> str:
         lines.append(f"both solved: {len(both)}; forces max rel diff "
                      f"{worst['force_rel_diff']:.2e} (case {worst['case']}); "
                      f"{len(dis_force)} above {FORCE_TOL:g}")
+        lw = [r for r in both if r.get("lcp_w_rel_diff") is not None]
+        if lw:
+            wl = max(lw, key=lambda r: r["lcp_w_rel_diff"])
+            lines.append(f"             the LCP's w = (x_n, x_t+, x_t-), against max(|w|, |q|): max diff "
+                         f"{wl['lcp_w_rel_diff']:.2e} (case {wl['case']}); "
+                         f"{sum(r['lcp_w_rel_diff'] > FORCE_TOL for r in lw)} above {FORCE_TOL:g}")
     st = collections.defaultdict(list)
     for r in valid:
         for k in ("c", "l"):
@@ -387,6 +399,12 @@ def summary(rows: list[dict], seed: int, seconds: float) -> str:
         by_fam[r.get("family")][1] += not _agree(r)
     lines.append("disagreements by family: " + ", ".join(
         f"{k} {v[1]}/{v[0]}" for k, v in sorted(by_fam.items())))
+    lines.append("")
+    ok = ("solved", "mechanism")
+    both_fail = [r for r in valid if _agree(r) and r.get("c_status") not in ok]
+    lines.append(f"agreeing on a failure ({len(both_fail)}): " + (", ".join(
+        f"{r['case']} ({r.get('family')}{'/' + r['sub'] if r.get('sub') else ''}: "
+        f"{r.get('c_status')})" for r in both_fail) or "none"))
     lines.append("")
     bad = [r for r in valid if not _agree(r)]
     lines.append(f"disagreeing cases ({len(bad)}):")
