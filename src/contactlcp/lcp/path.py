@@ -28,6 +28,14 @@ __all__ = ["Path", "End", "DriveLeaves", "FullLoad", "follow", "PROGRESS_BATCH"]
 
 #: with a progress callback, the compiled loop reports after at most this many pivots
 PROGRESS_BATCH = 64
+#: unit round-off of the arithmetic
+UNIT_ROUNDOFF = float(np.finfo(float).eps) / 2.0
+#: in the confirming run, an entry of a direction is a pivot (and the load factor's rate
+#: a rate) only above this many times its round-off estimate (:meth:`Path.roundoff`).
+#: Measured (tools/lcp_campaign.py, 563 models; SPD problems of condition up to 1e12):
+#: the pivots of solved paths are at least 5.7e4 times their estimate; the entries on
+#: which the confirming run "solved" mechanisms by a step of 1e12 were 0.02 … 0.4 of it.
+ROUNDOFF_FLOOR = 100.0
 
 
 @dataclass
@@ -167,6 +175,46 @@ class Path:
                 continue
             return reason, int(entering)
 
+    def roundoff(self, rows: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """Round-off estimate of the entries ``d[rows]`` of ``d = B⁻¹ a``: the
+        component-wise bound ``u (|B⁻¹| |B| |d|)``, ``u`` the unit round-off."""
+        b = self.basis
+        ad = np.abs(d)
+        g = np.zeros(self.n)
+        isw = b.basis < self.n
+        g[b.basis[isw]] += ad[isw]
+        if b.k:
+            g += ad[b.blk_pos[: b.k]] @ np.abs(b.Ct[: b.k])
+        return UNIT_ROUNDOFF * (np.abs(b.inverse_rows(np.asarray(rows))) @ g)
+
+    def blocking(self, d: np.ndarray):
+        """The ratio test (:func:`~contactlcp.lcp.ratio.min_ratio`): ``(t, tied rows)`` or
+        None. In the confirming run (``tol.refine``) a blocking entry must also exceed
+        :data:`ROUNDOFF_FLOOR` times its round-off estimate (:meth:`roundoff`): with
+        tolerances of 1e-14 the relative test alone admitted entries of pure round-off,
+        and a step on one of them is a step of 1e12 along a ray (campaign). In the
+        default run every pivot measured is 5.7e4 times its estimate or more."""
+        block = min_ratio(self.basis.beta, d, self.row_tol(), self.tol.pivot)
+        if not self.tol.refine:
+            return block
+        d = d.copy()
+        while block is not None:
+            t, tied = block
+            real = d[tied] > ROUNDOFF_FLOOR * self.roundoff(tied, d)
+            if real.all():
+                return block
+            if real.any():
+                return t, tied[real]
+            d[tied] = 0.0  # round-off: not a pivot; the test again without them
+            block = min_ratio(self.basis.beta, d, self.row_tol(), self.tol.pivot)
+        return None
+
+    def real_rate(self, r: int, d: np.ndarray) -> bool:
+        """The load factor's rate ``-d[r]`` is a rate, not round-off (the confirming run;
+        see :meth:`blocking`): with a rate of round-off size the path would step
+        ``(1 - λ) / rate``, 1e13, along a ray and call that full load."""
+        return not self.tol.refine or -d[r] > ROUNDOFF_FLOOR * self.roundoff([r], d)[0]
+
     def ray(self, entering: int, d: np.ndarray) -> Ray:
         n = self.n
         dx = np.zeros(2 * n + 1)
@@ -208,7 +256,8 @@ class FullLoad:
             lam0, rate = 0.0, 1.0
         else:
             lam0, rate = path.basis.beta[r], -d[r]
-            if not rate > path.tol.pivot * (np.abs(d).max() or 1.0):
+            if not (rate > path.tol.pivot * (np.abs(d).max() or 1.0)
+                    and path.real_rate(r, d)):
                 return None
         if block is None or lam0 + rate * block[0] >= 1.0 - path.tol.zero:
             return End(SOLVED, entering)
@@ -246,7 +295,7 @@ def follow(path: Path, entering: int, stop, max_steps: int) -> End:
                 return End(NUMERICAL)
             path.clean()
         d = basis.direction(entering, path.tol.refine)
-        block = min_ratio(basis.beta, d, path.row_tol(), path.tol.pivot)
+        block = path.blocking(d)
         end = stop.ends_before(path, entering, d, block)
         if end is not None:
             return end
