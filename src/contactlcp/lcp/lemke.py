@@ -181,7 +181,8 @@ def lemke(M, q, covering="ones", *, start=None, twins=None, max_steps: int | Non
 
     def attempt(t: Tolerances, warm) -> LCPResult:
         path = Path(Ms, qs, -c, "p", t, _var_tol(n, t, 1.0, 1.0, 1.0 / (np.abs(c).max() or 1.0)),
-                    twin, refactor_every, keep_states, progress, sq)
+                    twin, refactor_every, keep_states, progress, sq,
+                    reserves_first=twins is not None)
         res = _lemke_on(path, Ms, qs, c, warm, max_steps)
         return verified(unscale(res, sq / sM, sq, sq), M, q, c)
 
@@ -304,7 +305,8 @@ def load_path(M, q_load, q_fixed=None, *, z_start=None, start=None, twins=None,
 
     def attempt(t: Tolerances) -> LCPResult:
         res = _load_path_scaled(M / sM, q_load / sq, q_fixed / sq, z_start, start, twin, t,
-                                max_steps, keep_states, refactor_every, progress)
+                                max_steps, keep_states, refactor_every, progress,
+                                reserves_first=twins is not None)
         res = unscale(res, sq / sM, sq, 1.0)
         lam = 1.0 if res.load_factor is None else res.load_factor
         return verified(res, M, q_fixed + lam * q_load, -q_load)
@@ -350,12 +352,12 @@ def _start_load_path(path: Path, M, q_fixed, z_start, start, tol, refactor_every
         return 0, None
     # the state at zero load: Lemke on the fixed part; failing that, the fixed part
     # itself followed as a load from zero
-    found = lemke(M, q_fixed, tolerances=tol, refactor_every=refactor_every,
-                  twins=path.twin)
+    given = path.twin if path.reserves_first else None  # found again, as the caller's were
+    found = lemke(M, q_fixed, tolerances=tol, refactor_every=refactor_every, twins=given)
     steps = found.steps
     if not found.success:
         found = load_path(M, q_fixed, tolerances=tol, refactor_every=refactor_every,
-                          twins=path.twin)
+                          twins=given)
         steps += found.steps
     # start basis from the support of the solution (z basic where positive): Lemke's
     # own final basis may carry degenerate z's that make a poor reference
@@ -376,11 +378,12 @@ def _start_load_path(path: Path, M, q_fixed, z_start, start, tol, refactor_every
 
 
 def _load_path_scaled(M, q_load, q_fixed, z_start, start, twin, tol, max_steps,
-                      keep_states, refactor_every, progress=None) -> LCPResult:
+                      keep_states, refactor_every, progress=None,
+                      reserves_first=False) -> LCPResult:
     """:func:`load_path` on data normalised to ``max|M| ~ max|q| ~ 1``."""
     n = M.shape[0]
     path = Path(M, q_fixed, -q_load, "lambda", tol, _var_tol(n, tol, 1.0, 1.0, 1.0), twin,
-                refactor_every, keep_states, progress)
+                refactor_every, keep_states, progress, reserves_first=reserves_first)
     start_steps, failed = _start_load_path(path, M, q_fixed, z_start, start, tol,
                                            refactor_every)
     if failed is not None:

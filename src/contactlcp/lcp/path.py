@@ -55,11 +55,13 @@ class Path:
     ``var_tol`` is the zero tolerance of every variable (``w``, ``z``, drive), ``twin``
     the twin columns (``-1``: none). ``progress(steps, parameter)`` is called after every
     pivot taken in Python and after every batch of at most :data:`PROGRESS_BATCH`
-    compiled ones; ``drive_unit`` converts the driving variable to the caller's units."""
+    compiled ones; ``drive_unit`` converts the driving variable to the caller's units.
+    ``reserves_first``: the lexicographic order takes the friction reserves first
+    (:class:`~contactlcp.lcp.ratio.Lexicographic`)."""
 
     def __init__(self, M, b, drive_col, drive_name: str, tol, var_tol, twin,
                  refactor_every: int | None = None, keep_states: bool = False,
-                 progress=None, drive_unit: float = 1.0):
+                 progress=None, drive_unit: float = 1.0, reserves_first: bool = False):
         n = M.shape[0]
         self.n = n
         self.drive = 2 * n
@@ -68,7 +70,10 @@ class Path:
         self.var_tol = var_tol
         self.twin = twin
         self.basis = Basis(M, b, drive_col)
-        self.lex = Lexicographic(twin=twin)
+        # the friction reserves first in the lexicographic order: for twins given by the
+        # builder of a friction LCP (eq. 8), not for twins found in a bare LCP
+        self.reserves_first = reserves_first
+        self.lex = Lexicographic(n, twin=twin if reserves_first else None)
         self.refactor_every = max(100, n // 4) if refactor_every is None else int(refactor_every)
         self.keep_states = keep_states
         self.progress = progress
@@ -129,7 +134,8 @@ class Path:
         B = self.basis.reset(basis, max_condition)
         if B is None:
             return False
-        self.lex = Lexicographic(B, np.asarray(basis), self.twin)
+        self.lex = Lexicographic(self.n, B, np.asarray(basis),
+                                 self.twin if self.reserves_first else None)
         self.clean()
         return True
 

@@ -28,10 +28,10 @@ def min_ratio(beta: np.ndarray, d: np.ndarray, row_tol: np.ndarray, pivot: float
 
 
 class Lexicographic:
-    """Lexicographic tie-break against a reference basis ``B₀`` (the matrix of the
+    """Lexicographic tie-break against a reference basis ``B₀`` (n × n, the matrix of the
     variables ``reference``; None: the identity, all ``w``), its columns taken in the
-    order :attr:`order`: those of the friction reserves (a ``w_j`` whose ``z_j`` has a
-    twin) first, then the others.
+    order :attr:`order`: with ``twin``, those of the friction reserves (a ``w_j`` whose
+    ``z_j`` has a twin) first, then the others; without, in their natural order.
 
     That order decides the tie that the rows of eq. (8) make exactly: for a pair slipping
     in ``-t`` (``x_t⁻ = 0``) they give ``x_t⁺ = 2a x_n + 2(1 − a) ε`` with
@@ -44,8 +44,8 @@ class Lexicographic:
     the load-path campaign: in 4256 of 12375 ties, each time leaving the lexicographic
     order; 7 with this order)."""
 
-    def __init__(self, B0: np.ndarray | None = None, reference: np.ndarray | None = None,
-                 twin: np.ndarray | None = None):
+    def __init__(self, n: int, B0: np.ndarray | None = None,
+                 reference: np.ndarray | None = None, twin: np.ndarray | None = None):
         if B0 is not None and np.array_equal(B0, np.eye(B0.shape[0])):
             B0 = None
         self.has_B0 = B0 is not None
@@ -53,7 +53,6 @@ class Lexicographic:
         self.B0e = np.zeros(1) if B0 is None else self.B0.sum(axis=1)
         self.absB0e = np.zeros(1) if B0 is None else np.abs(self.B0).sum(axis=1)
         self.B0max = 1.0 if B0 is None else float(np.abs(self.B0).max())
-        n = twin.size if twin is not None else (0 if B0 is None else B0.shape[0])
         ref = np.arange(n) if reference is None else np.asarray(reference)
         reserve = ref < n
         if twin is not None:

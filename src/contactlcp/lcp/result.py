@@ -176,6 +176,9 @@ class LCPResult:
     ray: Ray | None = None
     #: Pivots spent solving the fixed part alone (load_path with a ``q_fixed``).
     start_steps: int = 0
+    #: Relative error of a solution on the caller's data
+    #: (:func:`~contactlcp.lcp.verdicts.lcp_error`); NaN when not solved.
+    error: float = float("nan")
     #: Final basis: variable numbers, one per position. When solved, the complementary
     #: set, entry ``i`` being ``i`` (``w_i``) or ``n + i`` (``z_i``): pass it as
     #: ``start=`` to warm-start a solve of a nearby problem.

@@ -17,6 +17,8 @@ __all__ = ["lcp_error", "ray_error", "verified", "confirmed", "VERIFY", "TIGHT"]
 #: a "solved" result must satisfy the LCP on the caller's own ``M`` and ``q`` to this,
 #: relative (see :func:`lcp_error`); a ray's direction likewise
 VERIFY = 1e-8
+#: a solution with a larger relative error is run once more (see :func:`confirmed`)
+ACCURATE = 1e-12
 #: the tolerances of the confirming second run after a ray, with refined directions
 TIGHT = Tolerances(zero=1e-14, pivot=1e-14, lex=1e-14, refine=True)
 
@@ -52,9 +54,10 @@ def ray_error(M: np.ndarray, c: np.ndarray, ray: Ray) -> float:
 
 def verified(res: LCPResult, M, q, c) -> LCPResult:
     """A "solved" that does not solve the caller's problem, or a ray whose direction
-    does not hold on it, is a numerical failure: the data are numerically singular."""
+    does not hold on it, is a numerical failure: the data are numerically singular.
+    ``res.error`` is set to the relative error of the solution (:func:`lcp_error`)."""
     if res.status == SOLVED:
-        err = lcp_error(M, q, res.z)
+        err = res.error = lcp_error(M, q, res.z)
         if not err <= VERIFY:
             res.status = NUMERICAL
             res.message = (f"The path ended, but its z does not solve the LCP on the given "
@@ -74,8 +77,15 @@ def confirmed(attempt, tol: Tolerances) -> LCPResult:
     """Run ``attempt(tol)``; a ray or a numerical failure is run once more with tight
     tolerances, and a solution found then (verified on the data) is taken: a pivot
     below the default tolerance can be real in an ill-conditioned problem (an SPD
-    problem of condition 5e11 ended on a "ray" although it always has a solution)."""
+    problem of condition 5e11 ended on a "ray" although it always has a solution).
+    A solution whose error is above :data:`ACCURATE` is run once more too, and the
+    more accurate of the two taken (the Hilbert matrix of order 8 with q = -M e: the
+    load path ended on a neighbouring basis, error 8.6e-11 and z off by 1.0; the
+    confirming run, 8e-17)."""
     res = attempt(tol)
+    if res.status == SOLVED and tol != TIGHT and not res.error <= ACCURATE:
+        again = attempt(TIGHT)
+        return again if again.status == SOLVED and again.error < res.error else res
     if res.status in (RAY, NUMERICAL) and tol != TIGHT:
         again = attempt(TIGHT)
         if again.status == SOLVED:
