@@ -256,7 +256,8 @@ def _lemke_on(path: Path, M, q, c, start, max_steps) -> LCPResult:
                "reachable by this path.")
         return _state(M, q, path, "lemke", RAY, msg, p, ray=ray)
     if end.status == MAX_STEPS:
-        msg = f"Stopped at the step limit ({max_steps} pivots) with p = {p_shown:.6g} > 0."
+        msg = (f"Stopped at the step limit ({max_steps} pivots) before the path ended "
+               f"(p = {p_shown:.6g}).")
         return _state(M, q, path, "lemke", MAX_STEPS, msg, p)
     msg = f"Numerical failure after {path.steps} pivots: the basis became singular."
     return _state(M, q, path, "lemke", NUMERICAL, msg, p)
