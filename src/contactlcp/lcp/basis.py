@@ -340,11 +340,11 @@ class Basis:
         else:
             apply = self.apply_inverse
         x = apply(rhs)
-        x += apply(rhs - self.times(basis, x))  # one step of refinement always, a second
-        scale = np.abs(rhs).max() + np.abs(self.times(basis, np.abs(x))).max()
-        for _ in range(2):                      # when it did not reach round-off
+        scale = np.abs(rhs).max() + np.abs(self.times(basis, np.abs(x))).max() or 1.0
+        for tol in (1e-15, 1e-12, 1e-12):  # refined to round-off, at most twice
             res = rhs - self.times(basis, x)
-            if np.abs(res).max() <= 1e-12 * (scale or 1.0):
+            if np.abs(res).max() <= tol * scale:
                 return x
             x += apply(res)
-        return None
+        res = rhs - self.times(basis, x)
+        return x if np.abs(res).max() <= 1e-12 * scale else None

@@ -9,6 +9,8 @@ no basis can repeat: the path is finite (method.md §5).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from contactlcp.lcp import kernels
@@ -25,6 +27,13 @@ def min_ratio(beta: np.ndarray, d: np.ndarray, row_tol: np.ndarray, pivot: float
     tied = np.empty(d.size, dtype=np.int64)
     t, m = kernels.min_ratio(beta, d, np.ascontiguousarray(row_tol, dtype=float), pivot, tied)
     return None if m == 0 else (float(t), tied[:m])
+
+
+@functools.lru_cache(maxsize=8)
+def _natural(n: int) -> np.ndarray:
+    order = np.arange(n, dtype=np.int64)
+    order.flags.writeable = False
+    return order
 
 
 class Lexicographic:
@@ -53,12 +62,12 @@ class Lexicographic:
         self.B0e = np.zeros(1) if B0 is None else self.B0.sum(axis=1)
         self.absB0e = np.zeros(1) if B0 is None else np.abs(self.B0).sum(axis=1)
         self.B0max = 1.0 if B0 is None else float(np.abs(self.B0).max())
+        if twin is None:
+            self.order = _natural(n)
+            return
         ref = np.arange(n) if reference is None else np.asarray(reference)
         reserve = ref < n
-        if twin is not None:
-            reserve[reserve] = twin[ref[reserve]] >= 0
-        else:
-            reserve[:] = False
+        reserve[reserve] = twin[ref[reserve]] >= 0
         self.order = np.concatenate([np.flatnonzero(reserve),
                                      np.flatnonzero(~reserve)]).astype(np.int64)
 
