@@ -4,7 +4,8 @@ Builds on ``contactlcp.fem`` (the basic system) and ``contactlcp.lcp`` (the solv
 """
 
 from contactlcp.contact.formulation import ContactLCP, contact_lcp
-from contactlcp.contact.pairs import Interface, Pairs, build_pairs
+from contactlcp.contact.interface import Interface
+from contactlcp.contact.pairs import Pairs, build_pairs
 from contactlcp.contact.recovery import Event, Mechanism, PairTable, events, mechanism, recover
 from contactlcp.contact.stiffness import BasicSystem, basic_system, link_operator
 

@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from contactlcp.contact.pairs import MAX_FRICTION, Interface, build_pairs
+from contactlcp.contact.interface import MAX_FRICTION, Interface
+from contactlcp.contact.pairs import build_pairs
 from contactlcp.io import selections
 from contactlcp.io.expressions import ExpressionError, compile_expression
 from contactlcp.io.fields import MAX_COORDINATE, Table, passing, quote
