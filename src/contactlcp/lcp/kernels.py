@@ -107,6 +107,15 @@ def _column(var, n, negMT, drive_col, out):
 
 
 @_jit
+def _rank_one(X, rows, cols, u, v, sign):
+    """``X[:rows, :cols] += sign · u vᵀ``, in place, row by row."""
+    for b in range(rows):
+        ub = sign * u[b]
+        for a in range(cols):
+            X[b, a] += ub * v[a]
+
+
+@_jit
 def _row_times_X(Ct, i, X, k, v):
     """``v = (C_W)_i X``: row ``i`` of the block columns times ``X``, row by row of ``X``
     (contiguous access)."""
@@ -136,11 +145,9 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
         for b in range(k):
             u[b] = d[blk_pos[b]] / s
         _row_times_X(Ct, i, X, k, v)
+        _rank_one(X, k, k, u, v, 1.0)
         for b in range(k):
-            ub = u[b]
-            for a in range(k):
-                X[b, a] += ub * v[a]
-            X[b, k] = -ub
+            X[b, k] = -u[b]
         for a in range(k):
             X[k, a] = -v[a] / s
         X[k, k] = 1.0 / s
@@ -158,10 +165,7 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
         uj = u[j]
         for a in range(k):
             v[a] = X[j, a] / uj
-        for b in range(k):
-            ub = u[b]
-            for a in range(k):
-                X[b, a] -= ub * v[a]
+        _rank_one(X, k, k, u, v, -1.0)
         for a in range(k):
             X[j, a] = v[a]
         _column(entering, n, negMT, drive_col, Ct[j])
@@ -174,10 +178,7 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
         den = -d[row]
         for b in range(k):
             u[b] = X[b, a0] / den
-        for b in range(k):
-            ub = u[b]
-            for a in range(k):
-                X[b, a] -= ub * v[a]
+        _rank_one(X, k, k, u, v, -1.0)
         R[a0] = leaving
         row_blk[leaving] = a0
         row_blk[entering] = -1
@@ -203,9 +204,10 @@ def pivot(row, entering, d, t, n, k, X, Ct, R, row_blk, blk_pos, pos_blk, basis,
             row_blk[rl], row_blk[ra] = a0, last
         p = X[last, last]
         for b in range(last):
-            ub = X[b, last] / p
-            for a in range(last):
-                X[b, a] -= ub * X[last, a]
+            u[b] = X[b, last] / p
+        for a in range(last):
+            v[a] = X[last, a]
+        _rank_one(X, last, last, u, v, -1.0)
         row_blk[entering] = -1
         pos_blk[row] = -1
         k = last
