@@ -145,8 +145,9 @@ def _transform(H: sp.csr_matrix, piv: np.ndarray, n_y: int, m: int,
                tangential: np.ndarray):
     """``P`` (sparse, ``n_y × n_y``) with ``y = P z``, ``z = (y_o, w)`` and ``H P =
     [0, I]``: the link rows of ``H`` restricted to the pivot columns are a block diagonal
-    of rotations (one block per pair), inverted block by block. Returns ``(P, others)``
-    or None when ``H`` is not of that form (a link touching another pair's pivot)."""
+    of rotations (one block per pair), inverted block by block. Returns ``(P, others,
+    G)``, ``G = P[piv]`` (the pivot rows, in link order), or None when ``H`` is not of
+    that form (a link touching another pair's pivot)."""
     nl = H.shape[0]
     Hp = sp.coo_matrix(H[:, piv])
     # the links of one pair share a block (normal link i, tangential link m + j)
@@ -174,20 +175,50 @@ def _transform(H: sp.csr_matrix, piv: np.ndarray, n_y: int, m: int,
     Hp_inv = sp.csr_matrix((np.concatenate(inv_vals), (np.concatenate(inv_rows),
                                                         np.concatenate(inv_cols))),
                            shape=(nl, nl))
-    if abs(sp.csr_matrix(Hp) @ Hp_inv - sp.identity(nl)).max() > 1e-12:
+    if abs(Hc @ Hp_inv - sp.identity(nl)).max() > 1e-12:
         return None
     mask = np.ones(n_y, bool)
     mask[piv] = False
     others = np.flatnonzero(mask)
     no = others.size
-    Ho = sp.csc_matrix(H[:, others])
-    # y[others] = y_o;  y[piv] = Hp⁻¹ (w − H_o y_o)
+    # y[others] = y_o;  y[piv] = Hp⁻¹ (w − H_o y_o): G = [−Hp⁻¹ H_o, Hp⁻¹]
+    G = sp.hstack([-(Hp_inv @ sp.csc_matrix(H[:, others])), Hp_inv], format="csr")
     top = sp.csr_matrix((np.ones(no), (others, np.arange(no))), shape=(n_y, no + nl))
     place = sp.csr_matrix((np.ones(nl), (piv, np.arange(nl))), shape=(n_y, nl))
-    right = place @ Hp_inv
-    left = -(place @ (Hp_inv @ Ho))
-    P = top + sp.hstack([left, right], format="csr")
-    return sp.csr_matrix(P), others
+    P = sp.csr_matrix(top + place @ G)
+    return P, others, G
+
+
+def _padded(A: sp.csr_matrix, n: int) -> sp.csr_matrix:
+    """``A`` (CSR) with zero rows added at the bottom up to ``n`` rows, and ``n``
+    columns: no copy of its entries."""
+    indptr = np.concatenate([A.indptr, np.full(n - A.shape[0], A.indptr[-1])])
+    return sp.csr_matrix((A.data, A.indices, indptr), shape=(n, n))
+
+
+def _link_stiffness(K: sp.csr_matrix, g: np.ndarray, others: np.ndarray, piv: np.ndarray,
+                    G: sp.csr_matrix, n_u: int) -> sp.csr_matrix:
+    """``K'' = Pᵀ K_kk P`` (``n_y × n_y``, CSR) without the two products on the whole
+    matrix: with ``P = E + F``, ``E`` the identity on the other unknowns and ``F`` the
+    pivot rows ``G``, ``K'' = Eᵀ K E + (Eᵀ K F + Fᵀ K E) + Fᵀ K F``. The first term is
+    ``K`` on the other deformation unknowns (one slice of ``K``; they come first in
+    ``z``), the others involve only the pivot rows of ``K``. ``g`` are the global DOFs
+    of the deformation unknowns (``K_kk = K[g][:, g]``)."""
+    n_y = G.shape[1]
+    n_ou = int(np.searchsorted(others, n_u))      # deformation unknowns among others
+    go, gp = g[others[:n_ou]], g[piv]
+    Kp = K[gp]                                     # the pivot rows (links × all DOFs)
+    Koo = K[go][:, go]
+    # Eᵀ K F: the other deformation unknowns' rows of K at the pivot columns (K is
+    # symmetric: the transpose of the pivot rows there), padded to n_y rows, times G
+    Kop = sp.csr_matrix(Kp[:, go].T)
+    EKF = sp.csr_matrix((Kop.data, Kop.indices,
+                         np.concatenate([Kop.indptr, np.full(n_y - n_ou, Kop.indptr[-1])])),
+                        shape=(n_y, piv.size)) @ G
+    FKF = G.T @ (Kp[:, gp] @ G)
+    K2 = _padded(Koo, n_y) + sp.csr_matrix(EKF + EKF.T + FKF)
+    K2.sort_indices()            # (a sum of CSR matrices has no duplicates)
+    return K2
 
 
 def has_pardiso() -> bool:
@@ -279,20 +310,21 @@ class SchurSpace:
         return (self._condensed(rhs, R) + a[no:]) / sw
 
 
-def schur_R(K_kk: sp.spmatrix, H: sp.csr_matrix, piv: np.ndarray, pairs, f_y: np.ndarray,
-            d0: np.ndarray, engine: str | None = None) -> SchurResult | None:
+def schur_R(K: sp.csr_matrix, g: np.ndarray, H: sp.csr_matrix, piv: np.ndarray, pairs,
+            f_y: np.ndarray, d0: np.ndarray, engine: str | None = None) -> SchurResult | None:
     """``R`` and ``R_F`` of the basic system from one partial factorization, and the
     factorization kept for responses (:class:`SchurSpace`).
 
-    ``K_kk`` the stiffness on the deformation unknowns, ``H`` (links × (deformation +
-    modes)) the links' relative displacements in those unknowns and the floating
-    modes', ``piv`` the pivot columns (:func:`link_coordinates`) of the links of
-    ``pairs``, ``f_y`` the load on the unknowns (deformation, then modes), ``d0`` the
-    dislocation the prescribed displacements cause. None when the transformation does
-    not apply or the factorization finds ``K''_oo`` not positive definite (the caller
-    then uses solves, and explains a singular basic system)."""
+    ``K`` the stiffness matrix (all DOFs, symmetric) and ``g`` the DOFs of the
+    deformation unknowns (the stiffness on them is ``K[g][:, g]``), ``H`` (links ×
+    (deformation + modes)) the links' relative displacements in those unknowns and the
+    floating modes', ``piv`` the pivot columns (:func:`link_coordinates`) of the links
+    of ``pairs``, ``f_y`` the load on the unknowns (deformation, then modes), ``d0``
+    the dislocation the prescribed displacements cause. None when the transformation
+    does not apply or the factorization finds ``K''_oo`` not positive definite (the
+    caller then uses solves, and explains a singular basic system)."""
     engine = engine or schur_engine()
-    n_u = K_kk.shape[0]
+    n_u = g.size
     n_y = H.shape[1]
     nl = H.shape[0]
     if np.unique(piv).size != nl:
@@ -300,26 +332,20 @@ def schur_R(K_kk: sp.spmatrix, H: sp.csr_matrix, piv: np.ndarray, pairs, f_y: np
     out = _transform(H, piv, n_y, pairs.m, pairs.tangential)
     if out is None:
         return None
-    P, others = out
-    Pu = P[:n_u]
-    K2 = sp.csr_matrix(Pu.T @ sp.csr_matrix(K_kk) @ Pu)
-    K2.sum_duplicates()
-    if engine != "pardiso":      # PARDISO reads the upper triangle alone
-        K2 = 0.5 * (K2 + K2.T)
+    P, others, G = out
+    no = others.size
+    K2 = _link_stiffness(K, g, others, piv, G, n_u)
     diag = K2.diagonal()
     if not np.all(np.isfinite(diag)) or np.any(diag <= 0):
         return None
     s = 1.0 / np.sqrt(diag)
-    no = others.size
     # the scaled matrix with its trailing diagonal raised by one: R is singular where a
-    # body floats, S_s + I is not, and the whole matrix is then positive definite. In
-    # place on K2's arrays: every diagonal entry is stored (diag > 0 above)
-    row = np.repeat(np.arange(K2.shape[0]), np.diff(K2.indptr))
-    K2.data *= s[row] * s[K2.indices]
-    on_diag = K2.indices == row
-    K2.data[on_diag & (row >= no)] += 1.0
-    M, K2 = K2, None
-    del row, on_diag
+    # body floats, S_s + I is not, and the whole matrix is then positive definite.
+    # PARDISO reads the upper triangle alone (taken here, and scaled on the way);
+    # SuperLU gets the whole matrix, symmetrized. Every diagonal entry is stored
+    # (diag > 0 above)
+    M = _scaled(K2, s, no, upper=engine == "pardiso")
+    del K2
     res = _pardiso_schur(M, no) if engine == "pardiso" else _superlu_schur(M, no)
     if res is None:
         return None
@@ -335,7 +361,7 @@ def schur_R(K_kk: sp.spmatrix, H: sp.csr_matrix, piv: np.ndarray, pairs, f_y: np
         i1 = min(i0 + 512, nl)
         # a symmetric factor (isw_i isw_j == isw_j isw_i): R stays exactly symmetric
         R[i0:i1] *= isw[i0:i1, None] * isw[None, :]
-    if not np.all(np.isfinite(R)):
+    if not np.isfinite(R.sum()):          # (a NaN or an infinity anywhere makes the sum so)
         return None
     # PARDISO's engine solves the partial problems (the Schur block is not factorized:
     # no response needs it), SuperLU's solves with the whole matrix
@@ -345,6 +371,27 @@ def schur_R(K_kk: sp.spmatrix, H: sp.csr_matrix, piv: np.ndarray, pairs, f_y: np
     if not np.all(np.isfinite(R_F)):
         return None
     return SchurResult(R, R_F, engine, perturbed, space)
+
+
+def _scaled(K2: sp.csr_matrix, s: np.ndarray, no: int, upper: bool) -> sp.csr_matrix:
+    """``diag(s) K'' diag(s)`` with one added to the diagonal of the trailing unknowns
+    (from ``no`` on): its upper triangle (CSR, sorted) when ``upper``, else the whole
+    matrix made exactly symmetric."""
+    n = K2.shape[0]
+    if not upper:
+        K2 = sp.csr_matrix(0.5 * (K2 + K2.T))
+        K2.sort_indices()
+    row = np.repeat(np.arange(n), np.diff(K2.indptr))
+    if upper:
+        keep = K2.indices >= row
+        row, col, data = row[keep], K2.indices[keep], K2.data[keep]
+        indptr = np.zeros(n + 1, np.int64)
+        np.cumsum(np.bincount(row, minlength=n), out=indptr[1:])
+    else:
+        col, data, indptr = K2.indices, K2.data, K2.indptr
+    data *= s[row] * s[col]
+    data[(col == row) & (row >= no)] += 1.0
+    return sp.csr_matrix((data, col, indptr), shape=(n, n))
 
 
 def _superlu_schur(M: sp.csr_matrix, no: int):
@@ -403,34 +450,17 @@ def _interior_order(Koo: sp.csr_matrix) -> np.ndarray:
 
 # --------------------------------------------------------------------------- PARDISO
 
-def _pardiso_schur(M: sp.csr_matrix, no: int):
-    """``(S, engine, perturbed)`` from MKL PARDISO's Schur-complement mode: a Cholesky
+def _pardiso_schur(U: sp.csr_matrix, no: int):
+    """``(S, engine, perturbed)`` from MKL PARDISO's Schur-complement mode on the matrix
+    whose upper triangle is ``U`` (CSR, sorted, every diagonal entry stored): a Cholesky
     factorization (METIS ordering of the interior, ``mtype`` 2) of the interior and the
     Schur complement of the trailing unknowns, the trailing block left unfactorized
     (``iparm[35] = 1``: half the time where it is thousands wide); ``engine`` solves the
     partial problems every response needs (:meth:`~contactlcp.pardiso.SchurCholesky.reduce`,
     :meth:`~contactlcp.pardiso.SchurCholesky.complete`). None where PARDISO reports an
     error (``K''_oo`` not positive definite: a mechanism)."""
-    U = _upper(M)
-    if U is None:
-        return None
     try:
-        out = pardiso.SchurCholesky(U, M.shape[0] - no, factor_schur=False)
+        out = pardiso.SchurCholesky(U, U.shape[0] - no, factor_schur=False)
     except RuntimeError:
         return None
     return out.S, out, out.perturbed
-
-
-def _upper(M: sp.csr_matrix) -> sp.csr_matrix | None:
-    """The upper triangle of ``M`` (CSR, sorted), from its arrays; None where a
-    diagonal entry is not stored (PARDISO needs every one for a symmetric matrix)."""
-    M = sp.csr_matrix(M)
-    M.sort_indices()
-    n = M.shape[0]
-    row = np.repeat(np.arange(n), np.diff(M.indptr))
-    keep = M.indices >= row
-    if np.count_nonzero(M.indices[keep] == row[keep]) != n:
-        return None
-    indptr = np.zeros(n + 1, np.int64)
-    indptr[1:] = np.cumsum(np.bincount(row[keep], minlength=n))
-    return sp.csr_matrix((M.data[keep], M.indices[keep], indptr), shape=M.shape)

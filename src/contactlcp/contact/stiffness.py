@@ -417,7 +417,6 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
     B = link_operator(pairs, dofmap)
     free, fixed = system.free, system.fixed
     K = system.K
-    Kff = K[free][:, free]
     Bf = B[:, free]
     # prescribed displacements: the rigid motion of each part that fits them is taken
     # out (K times it is zero), so that K meets only what is left of them. A stiff
@@ -427,7 +426,9 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
     values = system.values - shift[fixed]
     # the load on the free DOFs; for the modes only f itself counts, since
     # Tᵀ K_free,fixed = 0 (a free mode does not strain the supported DOFs)
-    rhs_u = system.f[free] - K[free][:, fixed] @ values
+    prescribed = np.zeros(dofmap.n_dofs)
+    prescribed[fixed] = values
+    rhs_u = (system.f - K @ prescribed)[free]
     # dislocation caused by the prescribed displacements (and their rigid part)
     d_fixed = B[:, fixed] @ values + B @ shift
     # pinned DOFs away from the contact, where the part allows it (schur.py)
@@ -443,16 +444,15 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
     if engine == "pardiso" and not has_pardiso():
         raise ModelError("route 'pardiso' needs MKL's runtime: pip install mkl")
     if engine != "solves":
-        piv = link_coordinates(pairs, dofmap, free, modes.kept, Kff.diagonal())
+        piv = link_coordinates(pairs, dofmap, free, modes.kept, K.diagonal()[free])
         if piv is not None:
             H = sp.hstack([Bf[:, modes.kept], V], format="csr")
             f_y = np.concatenate([rhs_u[modes.kept], f_modes])
-            schur = schur_R(Kff[modes.kept][:, modes.kept], H, piv, pairs, f_y, d_fixed,
-                            engine)
+            schur = schur_R(K, free[modes.kept], H, piv, pairs, f_y, d_fixed, engine)
             if schur is not None and schur.perturbed:
                 schur = None     # PARDISO perturbed a pivot: not exact, use solves
     if schur is None:
-        solver = _saddle(system, pairs, B, Kff, modes)
+        solver = _saddle(system, pairs, B, K[free][:, free], modes)
         R, R_F = _by_solves(solver, free.size, B.shape[0], rhs_u, d_fixed, f_modes)
         how = "solves"
     else:

@@ -92,7 +92,11 @@ class RigidMotion:
 
 
 def part_labels(system: LinearSystem) -> np.ndarray:
-    """Connected-part label of every global node (elements connect their nodes)."""
+    """Connected-part label of every global node (elements connect their nodes);
+    computed once per system (its mesh does not change)."""
+    cached = system.__dict__.get("_part_labels")
+    if cached is not None and cached.size == system.dofs.n_nodes:
+        return cached
     dm = system.dofs
     rows, cols = [], []
     for b in system.model.bodies:
@@ -103,7 +107,10 @@ def part_labels(system: LinearSystem) -> np.ndarray:
     r = np.concatenate(rows) if rows else np.zeros(0, np.int64)
     c = np.concatenate(cols) if cols else np.zeros(0, np.int64)
     A = sp.coo_matrix((np.ones(len(r)), (r, c)), shape=(dm.n_nodes, dm.n_nodes))
-    return connected_components(A, directed=False)[1]
+    labels = connected_components(A, directed=False)[1]
+    labels.flags.writeable = False       # shared by every caller
+    system.__dict__["_part_labels"] = labels
+    return labels
 
 
 def describe_motions(basis: np.ndarray, centre: np.ndarray, scale: float) -> tuple[str, ...]:
