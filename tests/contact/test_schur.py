@@ -87,6 +87,42 @@ def test_prescribed_displacements_and_frictionless_pairs(route):
     _compare(ref, other, route)
 
 
+@pytest.mark.parametrize("floating", [False, True])
+def test_the_link_stiffness_equals_the_transformed_stiffness_matrix(floating):
+    """``K'' = Pᵀ K P`` is formed from one slice of K and the pivot rows (schur.py); it
+    equals the two products on the whole matrix to round-off, with a floating block
+    (its rigid motions are unknowns that only the pivot rows reach) and without."""
+    from scipy import sparse as sps
+
+    from contactlcp.contact import schur
+    from contactlcp.contact.saddle import FloatingModes
+    from contactlcp.contact.stiffness import link_operator
+
+    if floating:
+        system, pairs = _prepared(stiff_on_soft(1e3))
+    else:
+        system, pairs = _prepared(load_model(EXAMPLES / "two_bodies_gaps.toml"))
+    free = system.free
+    B = link_operator(pairs, system.dofs)
+    Bf = B[:, free]
+    touched = np.zeros(free.size, bool)
+    touched[np.unique(Bf.indices)] = True
+    modes = FloatingModes(system, avoid=touched)
+    assert (modes.T.shape[1] > 0) == floating
+    g = free[modes.kept]
+    piv = schur.link_coordinates(pairs, system.dofs, free, modes.kept,
+                                 system.K.diagonal()[free])
+    H = sps.hstack([Bf[:, modes.kept], Bf @ modes.T], format="csr")
+    P, others, G = schur._transform(H, piv, H.shape[1], pairs.m, pairs.tangential)
+    assert abs(H @ P - sps.hstack([sps.csr_matrix((H.shape[0], others.size)),
+                                   sps.identity(H.shape[0])])).max() <= 1e-14
+    Pu = P[:g.size]
+    expected = (Pu.T @ system.K[g][:, g] @ Pu).toarray()
+    got = schur._link_stiffness(system.K, g, others, piv, G, g.size).toarray()
+    assert np.abs(got - expected).max() <= 1e-13 * np.abs(expected).max()
+    assert np.abs(expected).max() > 0
+
+
 def test_a_floating_bar_on_a_rigid_base_falls_back_to_solves():
     """Every node of the bar is in contact with the rigid base and its floating modes pin
     some of them: no pair may lose its pivot, so R comes from solves, and says so."""
