@@ -361,7 +361,7 @@ def schur_R(K: sp.csr_matrix, g: np.ndarray, H: sp.csr_matrix, piv: np.ndarray, 
         i1 = min(i0 + 512, nl)
         # a symmetric factor (isw_i isw_j == isw_j isw_i): R stays exactly symmetric
         R[i0:i1] *= isw[i0:i1, None] * isw[None, :]
-    if not np.isfinite(R.sum()):          # (a NaN or an infinity anywhere makes the sum so)
+    if not (np.isfinite(R.sum()) or np.all(np.isfinite(R))):   # (see stiffness._finite)
         return None
     # PARDISO's engine solves the partial problems (the Schur block is not factorized:
     # no response needs it), SuperLU's solves with the whole matrix

@@ -459,10 +459,17 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
         solver = None          # factorized when a response is asked for
         R, R_F, how = schur.R, schur.R_F, schur.engine
     R = _floating_null_space(R, V.toarray())
-    if not (np.all(np.isfinite(R)) and np.all(np.isfinite(R_F))):
+    if not (_finite(R) and _finite(R_F)):
         raise ModelError(_saddle_failure(system, pairs, B))
     return BasicSystem(system, pairs, B, R, R_F, modes, {"solver": solver}, rhs_u,
                        d_fixed, shift, values, how, None if schur is None else schur.space)
+
+
+def _finite(a: np.ndarray) -> bool:
+    """Whether every entry of ``a`` is finite: its sum is (a NaN or an infinity makes it
+    NaN or infinite) without a boolean array of ``a``'s size; the entries are looked at
+    one by one only when the sum is not (it could also have overflowed)."""
+    return bool(np.isfinite(a.sum()) or np.all(np.isfinite(a)))
 
 
 def _saddle(system, pairs, B, Kff, modes) -> SaddleSolver:
