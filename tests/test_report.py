@@ -237,6 +237,51 @@ def test_without_units_the_report_says_consistent_units(block):
     assert "ΣN [" not in page and "<th class=\"n\">ΣN</th>" in page
 
 
+@pytest.mark.parametrize("stress_unit,name,factor", [("kPa", "kPa", 1e3), ("MPa", "MPa", 1e6),
+                                                      (None, "Pa", 1.0),
+                                                      (("tf/m²", 9806.65), "tf/m²", 9806.65)])
+def test_contact_stresses_are_shown_in_the_stress_unit_asked_for(block, stress_unit, name,
+                                                                factor):
+    """The pair table's σn and τ and the largest-stress lines in the unit asked for (as
+    ``--stress-unit``), the forces still in N: the values are the result's divided by
+    the unit's size in Pa, exactly as the page carries them."""
+    mf, res = block
+    page_text = report_html(res, mf, figures=False, stress_unit=stress_unit)
+    page = Page(page_text)
+    pairs = page.table("interfaces", "pairs")
+    assert f"σn [{name}]" in pairs["head"] and f"τ [{name}]" in pairs["head"]
+    assert "x_n [N]" in pairs["head"]
+    for head, values in ((f"σn [{name}]", res.table.sigma_n), (f"τ [{name}]", res.table.tau)):
+        shown = sorted(v for _, v in page.column(pairs, head))
+        assert np.allclose(shown, sorted(np.asarray(values) / factor), rtol=1e-12, atol=0)
+    i = int(np.nanargmax(np.abs(res.table.sigma_n)))
+    peak = f"{res.table.sigma_n[i] / factor:.4e}"
+    assert f"Largest normal stress σn: {peak} {name} at" in page_text
+
+
+def test_the_default_stress_unit_of_the_report_is_the_consoles(block, capsys):
+    """"auto", as ``contactlcp solve`` prints: the block's largest σn (1.89 MPa) in MPa,
+    with the same value in the report and on the console."""
+    mf, res = block
+    text = report_html(res, mf, figures=False)
+    pairs = Page(text).table("interfaces", "pairs")
+    assert "σn [MPa]" in pairs["head"]
+    assert main(["solve", str(BLOCK)]) == 0
+    line = next(ln for ln in capsys.readouterr().out.splitlines()
+                if "largest normal stress" in ln)
+    value, unit = line.split()[4:6]
+    assert unit == "MPa" and float(value) == pytest.approx(1.8858, rel=1e-4)
+    assert f"Largest normal stress σn: {value} MPa at" in text
+
+
+def test_solve_report_follows_the_stress_unit_option(tmp_path):
+    assert main(["solve", str(BLOCK), "--out", str(tmp_path), "--report", "--no-figures",
+                 "--stress-unit", "MPa"]) == 0
+    pairs = Page((tmp_path / "report.html").read_text(encoding="utf-8")).table(
+        "interfaces", "pairs")
+    assert "σn [MPa]" in pairs["head"] and "τ [MPa]" in pairs["head"]
+
+
 def test_a_mechanism_report_shows_the_motion_and_no_state(tmp_path):
     mf = load_model(TOO_LARGE)
     res = mf.solve()

@@ -197,11 +197,11 @@ def cmd_solve(args: argparse.Namespace) -> int:
                                              units=mf.units or None)
         paths = result_files.write_all(result, out, mf.units,
                                        figures=_with_report(figures, report_to, out, result,
-                                                            mf, seconds),
+                                                            mf, seconds, args.stress_unit),
                                        source=str(mf.source), title=mf.title,
                                        seconds=seconds)
         print(f"written to {out}/: {', '.join(p.name for p in paths)}")
-    _report_alone(report_to, out, result, mf, seconds)
+    _report_alone(report_to, out, result, mf, seconds, args.stress_unit)
     code = STATUS_EXIT.get(result.status, EXIT_INTERNAL)
     if code != EXIT_SOLVED:  # the message is in the summary above; say why the code
         print(f"contactlcp solve: status {result.status!r} (exit code {code})",
@@ -222,11 +222,12 @@ def _finish_history(args, mf, history, seconds: float, units: dict, out,
                 history, d, stress_unit=args.stress_unit, units=mf.units or None)
         paths = history_results.write_history_all(
             history, out, mf.units,
-            figures=_with_report(figures, report_to, out, history, mf, seconds),
+            figures=_with_report(figures, report_to, out, history, mf, seconds,
+                                 args.stress_unit),
             all_stages=args.all_stages, source=str(mf.source), title=mf.title,
             seconds=seconds)
         print(f"written to {out}/: {', '.join(p.name for p in paths)}")
-    _report_alone(report_to, out, history, mf, seconds)
+    _report_alone(report_to, out, history, mf, seconds, args.stress_unit)
     code = history_exit(history)
     if code != EXIT_SOLVED:
         print(f"contactlcp solve: load history {history.status!r} (exit code {code})",
@@ -261,9 +262,10 @@ def _in_out(report_to, out) -> bool:
             and report_to.resolve() == (out / REPORT_FILE).resolve())
 
 
-def _with_report(figures, report_to, out, result, mf, seconds):
+def _with_report(figures, report_to, out, result, mf, seconds, stress_unit="auto"):
     """The figures step of the output folder, followed by the report when it goes into
-    the folder (it embeds the PNG files just written, else draws the figures)."""
+    the folder (it embeds the PNG files just written, else draws the figures; its
+    tables show the contact stresses in ``stress_unit``, as the console)."""
     if not _in_out(report_to, out):
         return figures
 
@@ -271,16 +273,16 @@ def _with_report(figures, report_to, out, result, mf, seconds):
         from contactlcp.reporting import report
         drawn = list(figures(d)) if figures is not None else []
         return drawn + [report(result, d / REPORT_FILE, mf, seconds=seconds,
-                               figures=drawn if drawn else True)]
+                               figures=drawn if drawn else True, stress_unit=stress_unit)]
     return step
 
 
-def _report_alone(report_to, out, result, mf, seconds) -> None:
+def _report_alone(report_to, out, result, mf, seconds, stress_unit="auto") -> None:
     """``--report FILE`` outside the --out folder (or without one): written on its own."""
     if report_to is None or _in_out(report_to, out):
         return
     from contactlcp.reporting import report
-    report(result, report_to, mf, seconds=seconds)
+    report(result, report_to, mf, seconds=seconds, stress_unit=stress_unit)
     print(f"report written to {report_to}")
 
 

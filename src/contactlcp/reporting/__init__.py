@@ -40,7 +40,7 @@ def _describe(model):
 
 
 def report_html(result, model=None, units=None, title=None, *, source=None, date=None,
-                figures=True, seconds: float | None = None) -> str:
+                figures=True, seconds: float | None = None, stress_unit="auto") -> str:
     """The report of ``result`` (a :class:`~contactlcp.analysis.ContactResult` or a
     :class:`~contactlcp.stages.HistoryResult`) as one HTML document.
 
@@ -51,13 +51,16 @@ def report_html(result, model=None, units=None, title=None, *, source=None, date
     ``source`` the model file's path; each overrides what ``model`` says. ``date`` (ISO
     text, default today); ``figures``: True draws them (those of
     ``contactlcp.post.save_figures``, or ``save_history_figures``), False leaves them
-    out, a list of PNG files embeds those; ``seconds`` the total time of the run."""
+    out, a list of PNG files embeds those; ``seconds`` the total time of the run;
+    ``stress_unit`` the unit of the contact stresses in the tables and the figures drawn
+    (as ``contactlcp solve --stress-unit``: "auto" shows MPa or kPa for a model in Pa,
+    None the model's own unit, a name such as "MPa", or a pair (name, factor))."""
     interfaces, m_title, m_units, m_source = _describe(model)
     ctx = Context(title=title if title is not None else m_title,
                   source=source if source is not None else m_source,
                   units=(units if units is not None else m_units if m_units
                          else getattr(result, "units", None)), interfaces=interfaces,
-                  date=date, figures=figures, seconds=seconds)
+                  date=date, figures=figures, seconds=seconds, stress_unit=stress_unit)
     if hasattr(result, "stages"):
         return history_document(result, ctx)
     return result_document(result, ctx)

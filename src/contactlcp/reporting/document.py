@@ -31,7 +31,7 @@ class Context:
     embed."""
 
     def __init__(self, title=None, source=None, units=None, interfaces=None, date=None,
-                 figures=True, seconds=None):
+                 figures=True, seconds=None, stress_unit="auto"):
         self.title = title or "Contact analysis"
         self.source = source
         self.raw_units = dict(units or {})
@@ -43,6 +43,9 @@ class Context:
         self.date = date if date is not None else datetime.date.today().isoformat()
         self.figures = figures
         self.seconds = seconds
+        #: the unit of the contact stresses in the tables and the figures drawn here
+        #: (:func:`contactlcp.post.units.figure_units`; "auto" as the console)
+        self.stress_unit = stress_unit
 
     def units_line(self) -> str:
         if not self.units:
@@ -112,7 +115,7 @@ def result_document(result, ctx: Context) -> str:
                           ctx.seconds),
         state.checks_section(result),
         state.resultants_section(result, system.case, res, ctx.units),
-        state.interfaces_section(result, ctx.units),
+        state.interfaces_section(result, ctx.units, stress_unit=ctx.stress_unit),
         state.mechanism_section(result.mechanism),
         state.figures_section(_figures_with_units(result, ctx)) if ctx.figures is not False
         else Html(""),
@@ -136,7 +139,7 @@ def _figures_with_units(result, ctx: Context):
     given = _given(ctx)
     if given is not None:
         return given
-    return result_figures(result, "auto", ctx.raw_units or None)
+    return result_figures(result, ctx.stress_unit, ctx.raw_units or None)
 
 
 def _algorithm_text(result) -> str:
@@ -221,7 +224,7 @@ def _history_figures(history, ctx: Context):
     given = _given(ctx)
     if given is not None:
         return given
-    return history_figures(history, "auto", ctx.raw_units or None)
+    return history_figures(history, ctx.stress_unit, ctx.raw_units or None)
 
 
 def _limit_text(history) -> str | None:
@@ -263,7 +266,8 @@ def history_document(history, ctx: Context) -> str:
                   state.resultants_section(final, factors, res, ctx.units,
                                            heading="Resultants and reactions, final state"),
                   state.interfaces_section(final, ctx.units,
-                                           heading="Interfaces, final state"),
+                                           heading="Interfaces, final state",
+                                           stress_unit=ctx.stress_unit),
                   state.mechanism_section(last.mechanism if last is not None else None)]
     else:
         parts.append(_stages_section(history, ctx))

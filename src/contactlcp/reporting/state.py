@@ -116,7 +116,18 @@ def resultants_section(result, factors=None, case_resultants=None, units=None,
     return section(ident, heading, *parts)
 
 
-def _extremes(result, units) -> list[str]:
+def _shown_stress(result, units, stress_unit):
+    """The :class:`~contactlcp.post.units.FigureUnits` of the contact stresses shown
+    (``stress_unit`` as for the figures: None the model's own unit, "auto" MPa or kPa
+    for a model in Pa, ...), chosen by the largest |σn| and |τ| of the result."""
+    from contactlcp.post.units import figure_units
+    t = result.table
+    a = np.abs(np.concatenate([np.asarray(t.sigma_n, float), np.asarray(t.tau, float)]))
+    peak = float(np.nanmax(a)) if np.isfinite(a).any() else None
+    return figure_units(units or None, stress_unit, peak)
+
+
+def _extremes(result, units, fu) -> list[str]:
     out = []
     t, p = result.table, result.pairs
     for name, values in (("normal stress σn", t.sigma_n), ("shear stress τ", t.tau)):
@@ -124,22 +135,27 @@ def _extremes(result, units) -> list[str]:
         if not np.isfinite(a).any():
             continue
         i = int(np.nanargmax(a))
-        unit = f" {units['stress']}" if units.get("stress") else ""
-        out.append(f"Largest {name}: {num(values[i], '.4e')}{unit} at "
+        unit = f" {fu.unit('stress')}" if fu.stress else ""
+        out.append(f"Largest {name}: {num(fu.stress_values(values[i]), '.4e')}{unit} at "
                    f"{p.describe(i)}.")
     return out
 
 
 def interfaces_section(result, units=None, ident: str = "interfaces",
-                       heading: str = "Interfaces", max_rows: int = MAX_PAIR_ROWS) -> Html:
+                       heading: str = "Interfaces", max_rows: int = MAX_PAIR_ROWS,
+                       stress_unit=None) -> Html:
     """The resultants of every interface (zones, closed length, ΣN, ΣT, where N acts,
     its eccentricity, the mobilised friction: :func:`~contactlcp.contact.resultants.
     interface_resultants`), the largest contact stresses, and a table of the pairs of
-    each interface (sorted along it, at most ``max_rows``)."""
+    each interface (sorted along it, at most ``max_rows``). The contact stresses are
+    shown in ``stress_unit`` (as the figures: :func:`~contactlcp.post.units.
+    figure_units`; None: the model's own)."""
     units = units or {}
     if result.table is None:
         return Html("")
-    F, L, S = (_unit(units, k) for k in ("force", "length", "stress"))
+    F, L = (_unit(units, k) for k in ("force", "length"))
+    fu = _shown_stress(result, units, stress_unit)
+    S = f" [{fu.unit('stress')}]" if fu.stress else ""
     recs = interface_resultants(result)
     rows = [[r["name"], r["pairs"], r["stick"], r["slip"], r["open"], r["closed_length"],
              r["N"], r["T"], r["x"], r["y"], r["eccentricity"],
@@ -154,7 +170,7 @@ def interfaces_section(result, units=None, ident: str = "interfaces",
                   "ΣT: of the tangential forces on side A along t; N acts at the "
                   "x_n-weighted mean of the pair positions, its eccentricity measured from "
                   "the interface's centre along t; friction mobilised |ΣT| / (f ΣN).</p>")]
-    parts += _extremes(result, units)
+    parts += _extremes(result, units, fu)
     t, p = result.table, result.pairs
     for k, name in enumerate(p.names):
         sel = np.flatnonzero(p.interface == k)
@@ -165,7 +181,8 @@ def interfaces_section(result, units=None, ident: str = "interfaces",
         order = sel[np.argsort(p.coords[sel] @ tan, kind="stable")]
         shown = order[:max_rows]
         rows = [[int(i), p.coords[i, 0], p.coords[i, 1], t.x_n[i], t.x_t[i], t.gap[i],
-                 t.slip[i], str(t.state[i]), t.sigma_n[i], t.tau[i]] for i in shown]
+                 t.slip[i], str(t.state[i]), fu.stress_values(t.sigma_n[i]),
+                 fu.stress_values(t.tau[i])] for i in shown]
         parts.append(Html(f"<h3>Interface '{esc(name)}': {sel.size} pairs</h3>"))
         parts.append(table([Cell("pair", "n"), Cell(f"x{L}", "n"), Cell(f"y{L}", "n"),
                             Cell(f"x_n{F}", "n"), Cell(f"x_t{F}", "n"), Cell(f"gap{L}", "n"),
