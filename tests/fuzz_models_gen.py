@@ -1659,7 +1659,12 @@ def verify(case: Case, res: dict) -> tuple[list[str], dict]:
     for p in pairs:
         info = case.interfaces.get(p["interface"])
         g0s.append(info.gap(p["x"], p["y"]) if info is not None and info.gap else 0.0)
-    U = umax + max(g0s + [0.0]) + 1e-300
+    # a gap is known to the round-off of the coordinates it comes from: below 16 eps
+    # |x| (a beam lying on a base at every node, all sticking, moves by nothing) that
+    # resolution is the displacement scale, not the round-off of zero
+    xmax = max([max(abs(n[1]), abs(n[2])) for n in nodes.values()
+                if math.isfinite(n[1]) and math.isfinite(n[2])] + [0.0])
+    U = max(umax + max(g0s + [0.0]), 16 * 2.220446049250313e-16 * xmax) + 1e-300
     worst["F scale"], worst["U scale"] = Fs, U
     size = max([b.size for b in case.bodies.values()] + [1e-300])
     worst["u/size"] = umax / size          # >> 1: a "solution" far outside small strains

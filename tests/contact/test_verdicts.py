@@ -57,3 +57,53 @@ def test_rough_just_short_of_tipping_solves():
         assert res.status == "solved", res.message
         assert res.table.counts()["slip"] == 0
         assert res.table.x_t.sum() == pytest.approx(-4.95e5 * 2, rel=1e-12)
+
+
+BEAM_ON_BASE = """
+title = "beam lying on a rigid base at every node (units N, m, Pa)"
+[materials.steel]
+E = 1.55e6
+density = {density}
+[[bodies]]
+name = "beam"
+material = "steel"
+element = "beam"
+area = 0.0168
+inertia = 3.9e-7
+mesh = {{ line = {{ from = [0.0, 0.0], to = [1.06, 0.0], n = {n} }} }}
+[[loads]]
+type = "gravity"
+[[loads]]
+type = "beam"
+body = "beam"
+axes = "global"
+qy = [-1.49e7, -1.32e7]
+[[loads]]
+type = "nodal"
+body = "beam"
+nodes = "end"
+fx = {fx}
+[[interfaces]]
+name = "bed"
+a = {{ body = "beam", nodes = {nodes} }}
+normal = [0.0, 1.0]
+friction = 0.56
+"""
+
+
+@pytest.mark.parametrize("algorithm", ["compression", "load"])
+@pytest.mark.parametrize("n,density,fx", [(43, 1.48e8, 65893.75), (8, 0.0, 1e3)])
+def test_a_beam_held_at_every_node_that_does_not_move_is_solved(n, density, fx, algorithm):
+    """Every node of a free beam rests on a rigid base and sticks: it moves by exactly
+    nothing, and its gaps are round-off of zero (−8e-34 m). Before, the displacement
+    scale of the checks was that round-off too, the gaps were "penetration 1.0" of it,
+    and a correct answer was reported as failed (fuzz seed 22, case 180)."""
+    text = BEAM_ON_BASE.format(n=n, density=density, fx=fx, nodes=list(range(n + 1)))
+    res = solve(loads(text, "beam.toml").contact_model, algorithm=algorithm)
+    assert res.status == "solved", res.message
+    weight = density * 9.81 * 0.0168 * 1.06
+    q = 0.5 * (1.49e7 + 1.32e7) * 1.06
+    assert res.table.x_n.sum() == pytest.approx(weight + q, rel=1e-12)
+    assert res.table.x_t.sum() == pytest.approx(-fx, rel=1e-12)
+    assert res.table.counts()["stick"] == n + 1
+    assert max(res.checks["penetration"], res.checks["complementarity"]) <= 1e-12

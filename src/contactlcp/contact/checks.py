@@ -68,8 +68,14 @@ class Scales:
         nd = dm.node_dofs
         disp = max(float(np.abs(u[nd[:, :2]]).max(initial=0.0)),
                    float(pairs.g0.max(initial=0.0)) if pairs.m else 0.0)
-        return Scales(max(force, round_off, 1e-300), max(disp, 1e-300), max(size, 1e-300),
-                      round_off)
+        # a gap is known to the round-off of the coordinates it comes from (eps × |x|):
+        # where every displacement is below that (a beam lying on a rigid base at every
+        # node, all of them sticking, moves by exactly nothing), the displacement scale
+        # is that resolution, not the round-off of zero (a gap of −8e-34 was then
+        # "penetration 1.0" of a displacement scale of 1e-33)
+        resolution = 16.0 * np.finfo(float).eps * float(np.abs(coords).max(initial=0.0))
+        return Scales(max(force, round_off, 1e-300), max(disp, resolution, 1e-300),
+                      max(size, 1e-300), round_off)
 
 
 @dataclass(frozen=True)
