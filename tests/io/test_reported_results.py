@@ -144,6 +144,72 @@ def test_reported_table_writes_round_off_below_the_check_limits_as_zero():
     assert tresca.x_t.tolist() == [-4.2e-6] and tresca.tau.tolist() == [-2.4e-6]
 
 
+def test_a_light_block_on_tresca_pairs_keeps_its_shear_in_the_csv(tmp_path):
+    """A block of 2e-3 N on a Tresca interface (limit 2.3e-4 Pa: 9.2e-4 N per pair) over a
+    base that weighs 6e5 N: its open pairs carry their Tresca shear, 1e-9 of the model's
+    force scale. Before, that was below the reported zeros (1e-8 of the model's loads)
+    and contact.csv wrote 0 for it, so the block's shear forces no longer balanced
+    (off by 9.2e-4 N; fuzz seed 24, case 9). Units N, m, Pa."""
+    text = """
+[materials.soil]
+E = 5.94e7
+nu = 0.49
+density = 386.0
+[materials.plate]
+E = 2.6e10
+nu = 0.2
+density = 2.1e-5
+[[bodies]]
+name = "lower"
+material = "soil"
+plane = "stress"
+thickness = 7.87
+mesh = { rectangle = { x = [-9.5, 13.9], y = [-13.4, -12.7], n = [28, 10] } }
+[[bodies]]
+name = "upper"
+material = "plate"
+plane = "stress"
+thickness = 2.353
+mesh = { rectangle = { x = [-7.8, 2.2], y = [-12.7, -7.0], n = [6, 2] } }
+[[supports]]
+body = "lower"
+nodes = "bottom"
+dofs = "uv"
+[[loads]]
+type = "gravity"
+[[loads]]
+type = "edge"
+body = "upper"
+edges = "top"
+pressure = 3.5e-4
+[[loads]]
+type = "nodal"
+body = "upper"
+nodes = { near = [-7.8, -7.0] }
+fy = -2.0e-3
+[[interfaces]]
+name = "joint"
+a = { body = "upper", nodes = "bottom" }
+b = { body = "lower", nodes = "top" }
+normal = [0.0, 1.0]
+tresca = 2.33e-4
+gap = 9.1e-7
+"""
+    path = tmp_path / "light_on_tresca.toml"
+    path.write_text(text)
+    assert main(["solve", str(path), "--out", str(tmp_path / "out"), "--no-figures"]) == 0
+    rows = read_rows(tmp_path / "out" / "contact.csv")
+    x_t = np.array([float(r["x_t"]) for r in rows])
+    res = load_model(path).solve()
+    limit = 2.33e-4 * res.pairs.length * res.pairs.thickness
+    opened = np.array([r["state"] == "open" for r in rows])
+    assert opened.sum() >= 2
+    # the open pairs slide on their limit, and the written shears balance the block
+    assert np.allclose(np.abs(x_t[opened]), limit[opened], rtol=1e-9, atol=0)
+    assert abs(x_t.sum()) <= 1e-9 * np.abs(x_t).sum()
+    assert np.array_equal(x_t, res.table.x_t)
+
+
 def test_open_pairs_report_zero_force_in_the_csv(block, tmp_path):
     results.write_contact_csv(block, tmp_path / "c.csv")
     rows = read_rows(tmp_path / "c.csv")

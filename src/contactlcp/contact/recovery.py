@@ -64,6 +64,9 @@ class PairTable:
     #: loads and reactions, the largest displacement); 0 when unknown
     force_scale: float = 0.0
     displacement_scale: float = 0.0
+    #: the pairs whose friction limit is a given force (Tresca), open or closed; None
+    #: when unknown (then a limit below the reported zeros counts as none)
+    given_limit: np.ndarray | None = None
 
     def __post_init__(self):
         if self.since_reference is None:
@@ -97,8 +100,12 @@ class PairTable:
 
         everywhere = np.ones(len(self.x_n), bool)
         # an open pair carries no normal force, and no tangential one unless it has a
-        # friction limit of its own (Tresca: the limit holds open or closed)
+        # friction limit of its own (Tresca: the limit holds open or closed, however
+        # small: 9e-4 N on a light block whose base weighs 5e5 N is its shear, not
+        # round-off of the base's forces)
         no_limit = opened & (np.abs(self.limit) <= f_floor)
+        if self.given_limit is not None:
+            no_limit &= ~np.asarray(self.given_limit, bool)
         x_n, x_t = floor(self.x_n, f_floor, opened), floor(self.x_t, f_floor, no_limit)
         sigma_n = np.where((x_n == 0.0) & ~np.isnan(self.sigma_n), 0.0, self.sigma_n)
         tau = np.where((x_t == 0.0) & ~np.isnan(self.tau), 0.0, self.tau)
@@ -251,7 +258,8 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float,
         tau = np.where(area > 0, x_t / area, np.nan)
     table = PairTable(x_n=x_n, x_t=x_t, gap=gap, slip=slip, state=state, direction=direction,
                       sigma_n=sigma_n, tau=tau, limit=limit, since_reference=since,
-                      force_scale=fscale, displacement_scale=dscale)
+                      force_scale=fscale, displacement_scale=dscale,
+                      given_limit=pairs.kind == TRESCA)
 
     checks = _all_checks(CheckInput(system, pairs, table, reactions, contact, x, x_field,
                                     z[:m], scales))
