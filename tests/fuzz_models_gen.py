@@ -1474,11 +1474,16 @@ def _m_geometry(ch, doc, text, case):
         if "rectangle" not in b["mesh"]:
             return None
         r = b["mesh"]["rectangle"]
-        h = r["y"][1] - r["y"][0]
-        r["y"] = [r["y"][0] - 0.01 * h, r["y"][1] - 0.01 * h]
-        two[0].pop("gap", None)
         if isinstance(two[0]["a"]["nodes"], dict):
             two[0]["a"]["nodes"] = "bottom"
+        # move side A into B along the interface's normal by 1 % of A's size that way
+        # (A's bottom face down, its right face to the right, ...): a shift along the
+        # face only offsets the meshes, which mortar links (valid input since issue 13)
+        axis, sign = {"bottom": ("y", -1.0), "top": ("y", 1.0), "left": ("x", -1.0),
+                      "right": ("x", 1.0)}.get(two[0]["a"]["nodes"], ("y", -1.0))
+        size = r[axis][1] - r[axis][0]
+        r[axis] = [r[axis][0] + sign * 0.01 * size, r[axis][1] + sign * 0.01 * size]
+        two[0].pop("gap", None)
     elif how == "reversed normal":
         t = _ifaces(doc)[0]
         n = case.interfaces[t["name"]].normal
