@@ -189,11 +189,19 @@ def _transform(H: sp.csr_matrix, piv: np.ndarray, n_y: int, m: int,
     return P, others, G
 
 
-def _padded(A: sp.csr_matrix, n: int) -> sp.csr_matrix:
-    """``A`` (CSR) with zero rows added at the bottom up to ``n`` rows, and ``n``
-    columns: no copy of its entries."""
-    indptr = np.concatenate([A.indptr, np.full(n - A.shape[0], A.indptr[-1])])
-    return sp.csr_matrix((A.data, A.indices, indptr), shape=(n, n))
+def _padded(A: sp.csr_matrix, rows: int, cols: int | None = None) -> sp.csr_matrix:
+    """``A`` (CSR) with zero rows added at the bottom up to ``rows`` rows, and ``cols``
+    columns (default ``rows``; at least ``A``'s): no copy of its entries."""
+    indptr = np.concatenate([A.indptr, np.full(rows - A.shape[0], A.indptr[-1])])
+    return sp.csr_matrix((A.data, A.indices, indptr),
+                         shape=(rows, rows if cols is None else cols))
+
+
+def all_finite(a: np.ndarray) -> bool:
+    """Whether every entry of ``a`` is finite: its sum is (a NaN or an infinity makes it
+    NaN or infinite) without a boolean array of ``a``'s size; the entries are looked at
+    one by one only when the sum is not (it could also have overflowed)."""
+    return bool(np.isfinite(a.sum()) or np.all(np.isfinite(a)))
 
 
 def _link_stiffness(K: sp.csr_matrix, g: np.ndarray, others: np.ndarray, piv: np.ndarray,
@@ -211,10 +219,7 @@ def _link_stiffness(K: sp.csr_matrix, g: np.ndarray, others: np.ndarray, piv: np
     Koo = K[go][:, go]
     # Eᵀ K F: the other deformation unknowns' rows of K at the pivot columns (K is
     # symmetric: the transpose of the pivot rows there), padded to n_y rows, times G
-    Kop = sp.csr_matrix(Kp[:, go].T)
-    EKF = sp.csr_matrix((Kop.data, Kop.indices,
-                         np.concatenate([Kop.indptr, np.full(n_y - n_ou, Kop.indptr[-1])])),
-                        shape=(n_y, piv.size)) @ G
+    EKF = _padded(sp.csr_matrix(Kp[:, go].T), n_y, piv.size) @ G
     FKF = G.T @ (Kp[:, gp] @ G)
     K2 = _padded(Koo, n_y) + sp.csr_matrix(EKF + EKF.T + FKF)
     K2.sort_indices()            # (a sum of CSR matrices has no duplicates)
@@ -361,7 +366,7 @@ def schur_R(K: sp.csr_matrix, g: np.ndarray, H: sp.csr_matrix, piv: np.ndarray, 
         i1 = min(i0 + 512, nl)
         # a symmetric factor (isw_i isw_j == isw_j isw_i): R stays exactly symmetric
         R[i0:i1] *= isw[i0:i1, None] * isw[None, :]
-    if not (np.isfinite(R.sum()) or np.all(np.isfinite(R))):   # (see stiffness._finite)
+    if not all_finite(R):
         return None
     # PARDISO's engine solves the partial problems (the Schur block is not factorized:
     # no response needs it), SuperLU's solves with the whole matrix

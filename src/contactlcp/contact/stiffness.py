@@ -29,8 +29,8 @@ from threadpoolctl import threadpool_limits
 
 from contactlcp.contact.pairs import Pairs
 from contactlcp.contact.saddle import FloatingModes, SaddleSolver, prescribed_rigid_motion
-from contactlcp.contact.schur import (SchurSpace, has_pardiso, link_coordinates, schur_engine,
-                                      schur_R)
+from contactlcp.contact.schur import (SchurSpace, all_finite, has_pardiso, link_coordinates,
+                                      schur_engine, schur_R)
 from contactlcp.errors import ModelError
 from contactlcp.fem import LinearSystem, describe_motions
 
@@ -459,17 +459,10 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
         solver = None          # factorized when a response is asked for
         R, R_F, how = schur.R, schur.R_F, schur.engine
     R = _floating_null_space(R, V.toarray())
-    if not (_finite(R) and _finite(R_F)):
+    if not (all_finite(R) and all_finite(R_F)):
         raise ModelError(_saddle_failure(system, pairs, B))
     return BasicSystem(system, pairs, B, R, R_F, modes, {"solver": solver}, rhs_u,
                        d_fixed, shift, values, how, None if schur is None else schur.space)
-
-
-def _finite(a: np.ndarray) -> bool:
-    """Whether every entry of ``a`` is finite: its sum is (a NaN or an infinity makes it
-    NaN or infinite) without a boolean array of ``a``'s size; the entries are looked at
-    one by one only when the sum is not (it could also have overflowed)."""
-    return bool(np.isfinite(a.sum()) or np.all(np.isfinite(a)))
 
 
 def _saddle(system, pairs, B, Kff, modes) -> SaddleSolver:

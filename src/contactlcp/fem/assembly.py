@@ -38,6 +38,10 @@ class LinearSystem:
     values: np.ndarray
     model: object = field(repr=False)
     case: dict[str, float] = field(default_factory=dict)
+    #: the connected-part label of every node (:func:`contactlcp.fem.part_labels`),
+    #: computed once: the mesh of a system does not change
+    _part_labels: np.ndarray | None = field(default=None, init=False, repr=False,
+                                            compare=False)
 
     def __iter__(self):
         return iter((self.K, self.f, self.dofs))

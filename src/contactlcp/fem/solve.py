@@ -94,9 +94,8 @@ class RigidMotion:
 def part_labels(system: LinearSystem) -> np.ndarray:
     """Connected-part label of every global node (elements connect their nodes);
     computed once per system (its mesh does not change)."""
-    cached = system.__dict__.get("_part_labels")
-    if cached is not None and cached.size == system.dofs.n_nodes:
-        return cached
+    if getattr(system, "_part_labels", None) is not None:
+        return system._part_labels
     dm = system.dofs
     rows, cols = [], []
     for b in system.model.bodies:
@@ -109,7 +108,7 @@ def part_labels(system: LinearSystem) -> np.ndarray:
     A = sp.coo_matrix((np.ones(len(r)), (r, c)), shape=(dm.n_nodes, dm.n_nodes))
     labels = connected_components(A, directed=False)[1]
     labels.flags.writeable = False       # shared by every caller
-    system.__dict__["_part_labels"] = labels
+    system._part_labels = labels
     return labels
 
 
