@@ -31,6 +31,11 @@ def names(folder: Path) -> set[str]:
     return {p.relative_to(folder).as_posix() for p in folder.rglob("*") if p.is_file()}
 
 
+def contents(folder: Path) -> dict[str, bytes]:
+    return {p.relative_to(folder).as_posix(): p.read_bytes() for p in folder.rglob("*")
+            if p.is_file()}
+
+
 def manifest(folder: Path) -> list[str]:
     return json.loads((folder / "summary.json").read_text())["files"]
 
@@ -197,17 +202,19 @@ def test_no_figures_removes_the_figures_of_the_earlier_run(tmp_path):
     assert names(tmp_path) == set(manifest(tmp_path))
 
 
-def test_a_write_that_fails_part_way_leaves_no_half_set(tmp_path, monkeypatch, capsys):
+def test_a_write_that_fails_part_way_leaves_the_earlier_set(tmp_path, monkeypatch, capsys):
     assert main(["solve", str(BLOCK), "--out", str(tmp_path)]) == 0
+    before = contents(tmp_path)
     mine = user_files(tmp_path)
 
     def disk_full(result, path):
         Path(path).write_text("<VTKFile half")
         raise OSError(28, "No space left on device", str(path))
     monkeypatch.setattr(results, "write_vtu", disk_full)
-    assert main(["solve", str(BLOCK), "--out", str(tmp_path)]) == 1
+    assert main(["solve", str(BLOCK), "--algorithm", "load", "--out", str(tmp_path)]) == 1
     assert "No space left on device" in capsys.readouterr().err
-    assert names(tmp_path) == set(mine)    # neither the old run's files nor the new half
+    # the earlier complete set, byte for byte, and nothing of the new half
+    assert contents(tmp_path) == before | {n: t.encode() for n, t in mine.items()}
 
 
 def test_demo_replaces_another_runs_files_and_lists_its_own(tmp_path):
@@ -225,12 +232,18 @@ def test_verify_removes_the_figures_of_an_earlier_run(tmp_path):
     (tmp_path / "figures").mkdir()
     (tmp_path / "figures" / "hertz_contact_stress.png").write_text("an earlier run's")
     (tmp_path / "verification.md").write_text("an earlier run's")
-    (tmp_path / "contact.csv").write_text("a solve's")
+    (tmp_path / "contact.csv").write_text("not listed: the user's")
+    (tmp_path / "verification.json").write_text(json.dumps({"files": [
+        "verification.json", "verification.md", "figures/hertz_contact_stress.png"]}))
     mine = user_files(tmp_path)
     assert main(["verify", "--case", "beam", "--out", str(tmp_path)]) == 0
-    assert names(tmp_path) == {"verification.md", "verification.csv"} | set(mine)
+    assert names(tmp_path) == ({"verification.json", "verification.md", "verification.csv",
+                                "contact.csv"} | set(mine))
     md = (tmp_path / "verification.md").read_text()
     assert "beam" in md and "hertz" not in md.lower()
+    record = json.loads((tmp_path / "verification.json").read_text())
+    assert record["files"] == ["verification.json", "verification.md", "verification.csv"]
+    assert record["cases"] == ["beam"] and record["failed"] == 0 and record["passed"] > 0
 
 
 def test_the_known_names_cover_what_the_tool_writes(tmp_path):

@@ -13,6 +13,8 @@ this module and :mod:`contactlcp.console` (what the commands print) do.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import signal
 import sys
 import textwrap
 import time
@@ -25,7 +27,7 @@ from contactlcp.analysis import ALGORITHMS, ContactResult, solve
 from contactlcp.console import (_fmt_seconds, _interactive, _n, _print_history, _print_result,
                                 _print_solve, _units_line)
 from contactlcp.study.command import _check_study, cmd_study
-from contactlcp.errors import ModelError
+from contactlcp.errors import Interrupted, ModelError
 from contactlcp.examples import three_plates
 from contactlcp.io import results as result_files
 from contactlcp.stages import HistoryResult
@@ -47,7 +49,9 @@ EXIT_CODES = (
     "     ends on its mechanism, at the collapse load factor, is exit code 0)\n"
     "  3  no result: status failed (numerical trouble) or max_steps (step limit),\n"
     "     with the message; or an internal error\n"
-    "  4  verification failed (verify)"
+    "  4  verification failed (verify)\n"
+    "  130, 143  interrupted (SIGINT: Ctrl-C, SIGTERM): an --out folder keeps the\n"
+    "     complete files of its earlier run (a study: the finished cases)"
 )
 
 #: the progress display appears only on runs longer than this [s]
@@ -171,9 +175,9 @@ def cmd_solve(args: argparse.Namespace) -> int:
         raise ModelError(f"--all-stages: {mf.source} has no load history; it is for a "
                          "model with [[stages]] (leave the option out)")
     files = result_files.SOLVE_FILES + (result_files.HISTORY_FILES if staged else ())
-    out = (result_files.prepare_output_dir(args.out, files) if args.out
+    out = (result_files.prepare_output_dir(args.out, files, inputs=mf.inputs) if args.out
            else None)  # checked before solving
-    report_to = _report_path(args.report, out)
+    report_to = _report_path(args.report, out, mf.inputs)
     units = dict(result_files.units_of(mf.units), stress_unit=args.stress_unit)
     from contactlcp.post.units import figure_units
     figure_units(mf.units or None, args.stress_unit)  # a stress unit that does not fit: now
@@ -239,20 +243,42 @@ def _finish_history(args, mf, history, seconds: float, units: dict, out,
 REPORT_FILE = "report.html"
 
 
-def _report_path(option, out) -> Path | None:
+def _report_path(option, out, inputs=()) -> Path | None:
     """Where ``--report [FILE]`` writes: FILE, or ``report.html`` in the --out folder
-    (without --out, in the current folder); None without the option. A FILE whose
-    folder does not exist is bad input, found before solving."""
+    (without --out, in the current folder); None without the option. Found before
+    solving, as bad input: a FILE whose folder does not exist; a FILE that is an input
+    (the model file, a mesh); a FILE that is one of the --out folder's result files (it
+    would replace one, or be removed by the next run); and a FILE that exists but is not
+    a page contactlcp wrote (a user's file is never overwritten)."""
     if option is None:
         return None
     if option is True:
-        return (out if out is not None else Path(".")) / REPORT_FILE
-    path = Path(option)
-    if path.is_dir():
-        raise ModelError(f"--report {option}: is a folder; give a file name, e.g. "
-                         f"{path / REPORT_FILE}")
-    if not path.parent.is_dir():
-        raise ModelError(f"--report {option}: the folder {path.parent} does not exist")
+        path = (out if out is not None else Path(".")) / REPORT_FILE
+        given = str(path)
+    else:
+        path, given = Path(option), option
+        if path.is_dir():
+            raise ModelError(f"--report {given}: is a folder; give a file name, e.g. "
+                             f"{path / REPORT_FILE}")
+        if not path.parent.is_dir():
+            raise ModelError(f"--report {given}: the folder {path.parent} does not exist")
+    here = path.resolve()
+    if any(here == Path(f).resolve() for f in inputs if f is not None):
+        raise ModelError(f"--report {given}: is an input of this run (the model file or "
+                         "a mesh); give another file name, e.g. report.html")
+    if out is not None and not _in_out(path, out) and out.resolve() in here.parents:
+        rel = here.relative_to(out.resolve()).as_posix()
+        listed = result_files.listed_files(out) or ()
+        if rel in result_files.OUTPUT_FILES or rel in listed or any(
+                r.fullmatch(rel) for r in result_files.OUTPUT_PATTERNS):
+            raise ModelError(f"--report {given}: is a result file of the --out folder; "
+                             "give --report without a file name (report.html in the "
+                             "folder) or a name of your own")
+    from contactlcp.io.outputs import written_by_contactlcp
+    if path.exists() and not _in_out(path, out) and not written_by_contactlcp(path):
+        raise ModelError(f"--report {given}: the file exists and is not a report of "
+                         "contactlcp; it is left as it is: give a new file name, or move "
+                         "the file away")
     return path
 
 
@@ -282,7 +308,8 @@ def _report_alone(report_to, out, result, mf, seconds, stress_unit="auto") -> No
     if report_to is None or _in_out(report_to, out):
         return
     from contactlcp.reporting import report
-    report(result, report_to, mf, seconds=seconds, stress_unit=stress_unit)
+    result_files.replace_file(report_to, lambda tmp: report(
+        result, tmp, mf, seconds=seconds, stress_unit=stress_unit))
     print(f"report written to {report_to}")
 
 
@@ -413,9 +440,13 @@ def cmd_verify(args: argparse.Namespace) -> int:
             to_csv(rows, d / "verification.csv")
             return [*figures, d / "verification.md", d / "verification.csv"]
 
-        result_files.write_outputs(out, [write])
-        print(f"written {out}/verification.md, {out}/verification.csv and "
-              f"{len(figures)} figures in {out}/figures")
+        result_files.write_outputs(
+            out, [write], {"command": "verify", "cases": sorted({r.case for r in rows}),
+                           "passed": len(checked) - len(failed), "failed": len(failed),
+                           "seconds": seconds}, manifest="verification.json")
+        print(f"written {out}/verification.md, {out}/verification.csv, "
+              f"{out}/verification.json (the list of files) and {len(figures)} figures in "
+              f"{out}/figures")
     return EXIT_VERIFY_FAILED if failed else EXIT_SOLVED
 
 
@@ -565,6 +596,24 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _on_signal(signum, _frame):
+    raise Interrupted(signum)
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt():
+    """SIGTERM raises :class:`Interrupted` while a command runs (main thread only)."""
+    try:
+        previous = signal.signal(signal.SIGTERM, _on_signal)
+    except (ValueError, AttributeError):     # not the main thread
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -572,7 +621,15 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return EXIT_BAD_INPUT
     try:
-        return args.func(args)
+        with _terminate_as_interrupt():
+            return args.func(args)
+    except (KeyboardInterrupt, Interrupted) as exc:
+        signum = getattr(exc, "signum", signal.SIGINT)
+        name = signal.Signals(signum).name
+        print(f"contactlcp {args.command}: interrupted ({name}); no result file was "
+              "written or changed (an --out folder keeps the files of its earlier run)",
+              file=sys.stderr)
+        return 128 + int(signum)
     except ModelError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

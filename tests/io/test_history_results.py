@@ -183,14 +183,19 @@ def test_history_csv_of_the_footing_matches_its_curve(footing_out, tmp_path):
 
 
 def test_stage_files_of_an_earlier_run_are_removed_but_not_lookalikes(tmp_path):
+    """Only what the earlier run's manifest lists goes, however alike the other names."""
     for name in ("contact_stage1.csv", "contact_stage12.csv", "contact_stage.csv",
-                 "contact_stage01.csv", "contact_stage2.csv.bak", "history.csv"):
+                 "contact_stage01.csv", "contact_stage2.csv.bak", "history.csv",
+                 "contact_stage7.csv"):
         (tmp_path / name).write_text("old")
+    (tmp_path / "summary.json").write_text(json.dumps({"files": [
+        "summary.json", "contact_stage1.csv", "contact_stage12.csv", "history.csv"]}))
     removed = results.clear_outputs(tmp_path)
     assert sorted(p.name for p in removed) == ["contact_stage1.csv", "contact_stage12.csv",
-                                               "history.csv"]
-    assert sorted(p.name for p in tmp_path.iterdir()) == [
-        "contact_stage.csv", "contact_stage01.csv", "contact_stage2.csv.bak"]
+                                               "history.csv", "summary.json"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [   # contact_stage7: the user's
+        "contact_stage.csv", "contact_stage01.csv", "contact_stage2.csv.bak",
+        "contact_stage7.csv"]
 
 
 def test_a_history_run_after_another_leaves_no_stage_file_of_the_first(tmp_path):

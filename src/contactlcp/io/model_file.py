@@ -68,6 +68,8 @@ class ModelFile:
     units: dict = field(default_factory=dict)
     title: str = ""
     source: str = "<string>"
+    #: the files read: the model file and its mesh files (``--out`` must not replace one)
+    inputs: tuple = ()
     _prepared: PreparedModel | None = field(default=None, repr=False, compare=False)
 
     @property
@@ -215,7 +217,21 @@ def build(data: dict, file: str) -> ModelFile:
     history = stages.stages(top, model, case)
     monitor = stages.monitor(top, model, history is not None)
     return ModelFile(ContactModel(model, interfaces, case, history, monitor), solver, units,
-                     title, file)
+                     title, file, inputs=_input_files(data, file))
+
+
+def _input_files(data: dict, file: str) -> tuple[str, ...]:
+    """The files a model file reads: itself and the meshes of its bodies (``mesh.file``,
+    relative to the model file), for the check that no output replaces an input."""
+    found = [str(file)]
+    for b in data.get("bodies") or ():
+        mesh = b.get("mesh") if isinstance(b, dict) else None
+        spec = mesh.get("file") if isinstance(mesh, dict) else None
+        where = spec.get("path") if isinstance(spec, dict) else spec
+        if isinstance(where, str) and where.strip():
+            path = Path(where)
+            found.append(str(path if path.is_absolute() else Path(file).parent / path))
+    return tuple(dict.fromkeys(found))
 
 
 # -- top-level tables --------------------------------------------------------------------

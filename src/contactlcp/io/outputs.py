@@ -1,17 +1,37 @@
 """The output folder of a command (``--out DIR``): the names of the files contactlcp
 writes, the check of the folder before anything is solved, and writing a run's files so
-that no file of an earlier run stays next to them (``summary.json`` last, listing the
-files: its manifest).
+that nothing of the user's is touched and nothing half-written looks complete.
+
+The rules (``docs/getting-started.md``, "The output folder"):
+
+- A folder is contactlcp's when it holds a *manifest*: ``summary.json`` (``solve``,
+  ``demo``), ``study.json`` (``study``) or ``verification.json`` (``verify``), whose
+  ``"files"`` lists the files of the run that wrote it. A run removes only what the
+  manifest lists; every other file and every folder stays. A folder that is not empty
+  and holds no manifest is refused before anything is solved (``--out docs`` in a
+  repository, ``--out .`` in a home folder): its files are somebody's.
+- A run writes its files into a hidden temporary folder inside the output folder
+  (``.contactlcp-partial-*``: the same file system, so moving is renaming), the
+  manifest last. Only when every file is complete are the earlier run's files removed
+  and the new ones moved into place, with SIGINT and SIGTERM held for those few
+  renames: an interrupt or a failed write leaves the earlier complete set, or nothing,
+  never a mix or a truncated file. A temporary folder left by a killed process is
+  removed by the next run.
+- Files are replaced by renaming, so a symbolic link of the user's at a result's name is
+  replaced, never written through.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import re
+import shutil
+import signal
 import tempfile
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 import numpy as np
 
@@ -34,37 +54,83 @@ SOLVE_FILES = (("summary.json", "contact.csv", "interfaces.csv", "reactions.csv"
 #: :data:`SOLVE_FILES` (and, with ``--all-stages``, ``contact_stage<k>.csv``: the names
 #: of :data:`STAGE_CONTACT_FILE`)
 HISTORY_FILES = ("history.csv",) + HISTORY_FIGURE_FILES
-#: the per-stage contact files of ``--all-stages``, ``contact_stage1.csv`` …: removed by
-#: :func:`clear_outputs` whatever their number
+#: the per-stage contact files of ``--all-stages``, ``contact_stage1.csv`` …
 STAGE_CONTACT_FILE = re.compile(r"contact_stage[1-9][0-9]*\.csv")
 #: the files of ``contactlcp demo --out``
 DEMO_FILES = ("summary.json", "contact_compression.csv", "contact_load.csv")
 #: the files of ``contactlcp verify --out`` (its figures in ``figures/``)
-VERIFY_FILES = (("verification.md", "verification.csv")
+VERIFY_FILES = (("verification.json", "verification.md", "verification.csv")
                 + tuple(f"figures/three_plates_{a}_{f}" for a in ("compression", "load")
                         for f in FIGURE_FILES)
                 + ("figures/two_bodies_zones.png", "figures/hertz_contact_stress.png"))
-#: every file contactlcp writes into an output folder, relative to it.
-#: :func:`write_outputs` removes these names, and only these, before a run writes: a file
-#: of another run (of any command) never stays next to the new ones.
+#: every file name contactlcp writes into an output folder, relative to it (with
+#: :data:`OUTPUT_PATTERNS`): what a folder must not hold as a folder, and what
+#: ``--report FILE`` may not name inside one
 OUTPUT_FILES = tuple(dict.fromkeys(SOLVE_FILES + HISTORY_FILES + DEMO_FILES + VERIFY_FILES))
 #: names of files contactlcp writes in a number not known in advance (whole-name matches)
 OUTPUT_PATTERNS = (STAGE_CONTACT_FILE,)
-#: the manifest entry of ``summary.json``: the files of the run that wrote it
+#: the manifest entry of ``summary.json`` (and of the other manifests): the files of the
+#: run that wrote it
 MANIFEST = "files"
+#: the files that hold a manifest, by command: ``solve``/``demo``, ``study``, ``verify``
+MANIFEST_FILES = ("summary.json", "study.json", "verification.json")
+#: the ``<meta name="generator">`` of every HTML page contactlcp writes: how ``--report
+#: FILE`` knows a report of its own, which it may replace, from a user's file
+GENERATOR = "contactlcp"
+#: the temporary folder of a run being written (inside the output folder)
+PARTIAL_PREFIX = ".contactlcp-partial-"
 
 
 class OutputDirError(ModelError):
     """An output folder that cannot be used (bad input: exit code 1 of the command line)."""
 
 
+def listed_files(out_dir) -> list[str] | None:
+    """The files the manifests in ``out_dir`` list (names relative to it, the manifests
+    themselves included), or None when the folder holds no manifest. A file of a
+    manifest's name that is not one (not JSON, no ``"files"`` list) is the user's and
+    is not read as one; a listed name that leaves the folder (absolute, ``..``) is
+    ignored: a manifest never makes contactlcp remove anything outside it."""
+    out = Path(out_dir)
+    names: list[str] | None = None
+    for manifest in MANIFEST_FILES:
+        path = out / manifest
+        if path.is_symlink() or not path.is_file():
+            continue
+        try:
+            record = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, ValueError):
+            continue
+        files = record.get(MANIFEST) if isinstance(record, dict) else None
+        if not isinstance(files, list):
+            continue
+        names = (names or []) + [manifest]
+        names += [n for n in files if isinstance(n, str) and _inside(n)]
+    return None if names is None else list(dict.fromkeys(names))
+
+
+def _inside(name: str) -> bool:
+    """``name`` is a relative path that stays inside the folder."""
+    pure = PurePosixPath(name)
+    return bool(name) and not pure.is_absolute() and ".." not in pure.parts \
+        and "\\" not in name and not re.match(r"^[A-Za-z]:", name)
+
+
+def _foreign(out: Path) -> list[Path]:
+    """What ``out`` holds besides contactlcp's temporary folders."""
+    return [p for p in out.iterdir() if not p.name.startswith(PARTIAL_PREFIX)]
+
+
 def prepare_output_dir(path, files: tuple[str, ...] = OUTPUT_FILES,
-                       option: str | None = "--out") -> Path:
+                       option: str | None = "--out", inputs=()) -> Path:
     """Check an output folder before a run computes anything: create it (and its parents)
-    if missing, make sure it is a folder one can write in, and that none of ``files``
-    (the names the run will write, e.g. :data:`SOLVE_FILES`) is a folder, nor the folder
-    of one a file. Nothing is removed here. Raises :class:`OutputDirError` naming
-    ``option`` and the path as given, with what to do; returns the folder."""
+    if missing, make sure it is a folder one can write in, that it is new, empty or
+    contactlcp's (it holds a manifest, :func:`listed_files`), that none of ``files`` (the
+    names the run will write, e.g. :data:`SOLVE_FILES`) is a folder, nor the folder of
+    one a file or a link, and that no file of ``inputs`` (the model file, its meshes) is
+    one the run would replace or remove. Nothing is removed here. Raises
+    :class:`OutputDirError` naming ``option`` and the path as given, with what to do;
+    returns the folder."""
     given = str(path)
     out = Path(path)
 
@@ -101,65 +167,156 @@ def prepare_output_dir(path, files: tuple[str, ...] = OUTPUT_FILES,
             fail(f"{target} is a folder, but contactlcp writes a file of that name",
                  "move it away or give another folder")
         sub = target.parent
-        if sub != out and sub.exists() and not sub.is_dir():
-            fail(f"{sub} is a file, but contactlcp writes into a folder of that name",
+        if sub != out and (sub.is_symlink() or (sub.exists() and not sub.is_dir())):
+            what = "a link" if sub.is_symlink() else "a file"
+            fail(f"{sub} is {what}, but contactlcp writes into a folder of that name",
                  "move it away or give another folder")
+    listed = listed_files(out)
+    if listed is None:
+        held = _foreign(out)
+        if held:
+            shown = ", ".join(sorted(p.name for p in held)[:4]) + (
+                f" and {len(held) - 4} more" if len(held) > 4 else "")
+            fail(f"the folder holds files that contactlcp did not write ({shown}) and no "
+                 f"manifest of an earlier run ({' or '.join(MANIFEST_FILES)}); contactlcp "
+                 "replaces only the files its own manifest lists",
+                 "give a new or empty folder, or one an earlier contactlcp run wrote")
+    doomed = {(out / n).resolve() for n in (listed or ())} | {
+        (out / n).resolve() for n in files}
+    for item in inputs:
+        if item is not None and Path(item).resolve() in doomed:
+            fail(f"{item} is an input of this run, but contactlcp would replace it there "
+                 "with a result file", "give another output folder")
     return out
 
 
-def clear_outputs(out_dir, files: tuple[str, ...] = OUTPUT_FILES,
-                  patterns=OUTPUT_PATTERNS) -> list[Path]:
-    """Remove ``files`` (names relative to ``out_dir``: the files contactlcp writes) and
-    the files directly in ``out_dir`` whose whole name matches one of ``patterns``
-    (compiled regular expressions: the per-stage contact files) from ``out_dir``; any
-    other file, and every folder, stays. Returns the paths removed."""
+def clear_outputs(out_dir) -> list[Path]:
+    """Remove the files the manifests of ``out_dir`` list (:func:`listed_files`; the
+    manifests last) and the folders that are empty after it; any other file, and every
+    folder that still holds something, stays. Returns the paths removed."""
     out = Path(out_dir)
-    names = list(files)
-    if patterns and out.is_dir():
-        names += sorted(p.name for p in out.iterdir()
-                        if any(r.fullmatch(p.name) for r in patterns))
+    listed = listed_files(out) or []
+    manifests = [n for n in listed if n in MANIFEST_FILES]
     removed = []
-    for name in names:
+    for name in [n for n in listed if n not in manifests] + manifests:
         target = out / name
         if target.is_symlink() or target.is_file():
             target.unlink()
             removed.append(target)
+            _prune(target.parent, out)
     return removed
 
 
-def write_outputs(out_dir, steps, summary: dict | None = None,
-                  files: tuple[str, ...] = OUTPUT_FILES,
-                  patterns=OUTPUT_PATTERNS) -> list[Path]:
-    """Write one run's files into ``out_dir`` (an existing folder, see
-    :func:`prepare_output_dir`) so that it holds that run's files only: remove ``files``
-    left by an earlier run (:func:`clear_outputs`), call every ``step(out_dir)`` (it
-    writes and returns a path or a list of paths), then, with a ``summary``, write
-    ``summary.json`` last: ``summary`` plus ``"files"``, the names written (relative to
-    the folder, ``summary.json`` first). If a step fails, the files written so far are
-    removed again and the error goes on: no summary and no partial set of files. Returns
-    the paths, ``summary.json`` first."""
-    out = Path(out_dir)
-    clear_outputs(out, files, patterns)
-    paths: list[Path] = []
+def _prune(folder: Path, out: Path) -> None:
+    """Remove ``folder`` and its parents below ``out`` while they are empty."""
+    while folder != out and out in folder.parents:
+        try:
+            folder.rmdir()
+        except OSError:
+            return
+        folder = folder.parent
+
+
+@contextlib.contextmanager
+def signals_held():
+    """SIGINT and SIGTERM held (delivered when the block ends) where the platform can
+    (POSIX, the main thread): a few renames that must not be cut in two."""
+    held = {signal.SIGINT, signal.SIGTERM}
     try:
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    except (AttributeError, ValueError, OSError):
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
+def remove_partial(out_dir) -> None:
+    """Remove the temporary folders of runs into ``out_dir`` that were killed while
+    writing (``.contactlcp-partial-*``: contactlcp's by name, never complete)."""
+    out = Path(out_dir)
+    if out.is_dir():
+        for p in out.iterdir():
+            if p.name.startswith(PARTIAL_PREFIX) and p.is_dir() and not p.is_symlink():
+                shutil.rmtree(p, ignore_errors=True)
+
+
+def written_by_contactlcp(path) -> bool:
+    """``path`` is an HTML page contactlcp wrote (its generator tag; for the pages of
+    versions before the tag, a ``<!DOCTYPE html>`` page whose head names contactlcp)."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(65536).decode("utf-8", "replace")
+    except OSError:
+        return False
+    if f'<meta name="generator" content="{GENERATOR}">' in head:
+        return True
+    return head.startswith("<!DOCTYPE html>") and "contactlcp" in head.lower()
+
+
+def write_outputs(out_dir, steps, summary: dict | None = None,
+                  manifest: str = "summary.json") -> list[Path]:
+    """Write one run's files into ``out_dir`` (an existing folder, see
+    :func:`prepare_output_dir`) so that it holds that run's files only, and never a half
+    set: every ``step(folder)`` (it writes and returns a path or a list of paths) writes
+    into a temporary folder inside ``out_dir``; then ``manifest`` (``summary.json``, or
+    the command's own, :data:`MANIFEST_FILES`) is written there: ``summary`` plus
+    ``"files"``, the names written (relative to the folder, the manifest first). Only
+    then, with SIGINT and SIGTERM held, the earlier run's files (those its manifest
+    lists: :func:`clear_outputs`) are removed and the new ones renamed into place, the
+    manifest last. If a step fails or the run is interrupted before that, the temporary
+    folder goes and the earlier run's files stay as they were. Returns the final paths,
+    the manifest first."""
+    if manifest not in MANIFEST_FILES:
+        raise ValueError(f"{manifest!r} is not one of the manifests {MANIFEST_FILES}")
+    out = Path(out_dir)
+    remove_partial(out)
+    tmp = Path(tempfile.mkdtemp(prefix=PARTIAL_PREFIX, dir=out))
+    try:
+        paths: list[Path] = []
         for step in steps:
-            written = step(out)
+            written = step(tmp)
             paths += [Path(written)] if isinstance(written, (str, os.PathLike)) else [
                 Path(p) for p in written]
-        if summary is not None:
-            names = ["summary.json"] + [_relative(p, out) for p in paths]
-            record = dict(summary)
-            record[MANIFEST] = names
-            text = json.dumps(_finite(record), indent=2, allow_nan=False) + "\n"
-            final = out / "summary.json"
-            tmp = out / ".summary.json.tmp"
-            tmp.write_text(text)
-            os.replace(tmp, final)
-            paths.insert(0, final)
-    except BaseException:
-        clear_outputs(out, files + (".summary.json.tmp",), patterns)
-        raise
-    return paths
+        names = [manifest] + [n for n in dict.fromkeys(_relative(p, tmp) for p in paths)
+                              if n != manifest]
+        outside = [n for n in names if not _inside(n)]
+        if outside:
+            raise RuntimeError(f"a result file was written outside the output folder: "
+                               f"{outside[0]}")
+        record = dict(summary or {})
+        record[MANIFEST] = names
+        text = json.dumps(_finite(record), indent=2, allow_nan=False) + "\n"
+        (tmp / manifest).write_text(text, encoding="utf-8")
+        with signals_held():
+            clear_outputs(out)
+            for name in names[1:] + names[:1]:        # the manifest last
+                target = out / name
+                target.parent.mkdir(parents=True, exist_ok=True)
+                os.replace(tmp / name, target)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return [out / n for n in names]
+
+
+def replace_file(path, write) -> Path:
+    """Write one file of the user's choosing (``--report FILE``) atomically: ``write(tmp)``
+    writes a temporary file beside ``path``, which is then renamed onto it (a link at
+    ``path`` is replaced, not written through; an interrupted write leaves the file as
+    it was). Returns ``path``."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        with signals_held():
+            os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
 
 
 def _relative(path: Path, out: Path) -> str:

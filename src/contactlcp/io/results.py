@@ -11,11 +11,11 @@ with ``repr`` (shortest text that reads back to the same number); a value that d
 exist (the rotation of a node without one, the stresses at a frame node) is an empty cell
 in CSV, ``null`` in JSON and NaN in the VTU file.
 
-Output folders (``--out``): :func:`prepare_output_dir` checks (and creates) the folder
-before anything is computed; :func:`write_outputs` writes one run's files so that the
-folder never mixes two runs: it first removes the files contactlcp writes
-(:data:`OUTPUT_FILES`, these exact names, and the per-stage ``contact_stage<k>.csv`` of
-:data:`OUTPUT_PATTERNS`; nothing else) and writes ``summary.json`` last, with
+Output folders (``--out``, :mod:`contactlcp.io.outputs`): :func:`prepare_output_dir`
+checks (and creates) the folder before anything is computed (a folder that is not empty
+and holds no manifest of an earlier run is refused); :func:`write_outputs` writes one
+run's files into a temporary folder and moves them into place when complete, removing
+only what the earlier run's manifest listed, and writes ``summary.json`` last, with
 ``"files"``: the names this run wrote. The files of a load history are
 :mod:`contactlcp.io.history_results`.
 
@@ -42,12 +42,14 @@ from contactlcp.io.units import label, units_of
 from contactlcp.io.outputs import (DEMO_FILES, FIGURE_FILES, HISTORY_FIGURE_FILES,  # noqa: F401
                                    HISTORY_FILES, OUTPUT_FILES, OUTPUT_PATTERNS, SOLVE_FILES,
                                    STAGE_CONTACT_FILE, VERIFY_FILES, OutputDirError, _finite,
-                                   clear_outputs, prepare_output_dir, write_outputs)
+                                   clear_outputs, listed_files, prepare_output_dir,
+                                   replace_file, write_outputs)
 
 __all__ = ["units_of", "pair_records", "RIGID_BASE", "contact_columns", "node_columns", "node_records", "summary",
            "write_contact_csv", "write_nodes_csv", "write_summary", "write_vtu",
            "write_all", "STATE_CODES", "OutputDirError", "prepare_output_dir",
-           "clear_outputs", "write_outputs", "OUTPUT_FILES", "OUTPUT_PATTERNS",
+           "clear_outputs", "write_outputs", "listed_files", "replace_file",
+           "OUTPUT_FILES", "OUTPUT_PATTERNS",
            "FIGURE_FILES", "SOLVE_FILES", "HISTORY_FILES", "HISTORY_FIGURE_FILES",
            "STAGE_CONTACT_FILE", "DEMO_FILES", "VERIFY_FILES", "extremes",
            "mechanism_record", "write_reactions_csv", "reaction_columns",

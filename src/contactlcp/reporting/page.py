@@ -18,6 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from contactlcp.io.outputs import GENERATOR
+
 __all__ = ["Html", "Cell", "esc", "num", "table", "section", "facts", "paragraph", "items",
            "page", "STYLE"]
 
@@ -207,5 +209,6 @@ def page(title: str, parts, toc=(), lang: str = "en") -> str:
     return ("<!DOCTYPE html>\n"
             f'<html lang="{esc(lang)}"><head><meta charset="utf-8">'
             '<meta name="viewport" content="width=device-width, initial-scale=1">'
+            f'<meta name="generator" content="{GENERATOR}">'
             f"<title>{esc(title)}</title><style>{STYLE}</style></head>"
             f"<body><main>{body}</main></body></html>\n")
