@@ -219,18 +219,34 @@ def _prune(folder: Path, out: Path) -> None:
 
 @contextlib.contextmanager
 def signals_held():
-    """SIGINT and SIGTERM held (delivered when the block ends) where the platform can
-    (POSIX, the main thread): a few renames that must not be cut in two."""
-    held = {signal.SIGINT, signal.SIGTERM}
+    """SIGINT and SIGTERM held while a few renames that must not be cut in two run, and
+    delivered to the handlers in force when the block ends (Ctrl-C's KeyboardInterrupt,
+    the command line's :class:`~contactlcp.errors.Interrupted`, or the default action).
+    The handlers are swapped, not the signal mask: a mask holds a signal for one thread
+    only, and the solver's thread pools would take it. Only the main thread can set
+    handlers; elsewhere the block runs as it is."""
+    pending: list[int] = []
+
+    def hold(signum, _frame):
+        pending.append(signum)
+
+    held = (signal.SIGINT, signal.SIGTERM)
     try:
-        previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
-    except (AttributeError, ValueError, OSError):
+        previous = {s: signal.signal(s, hold) for s in held}
+    except ValueError:                               # not the main thread
         yield
         return
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+        if pending:
+            handler = previous[pending[0]]
+            if callable(handler):
+                handler(pending[0], None)
+            elif handler == signal.SIG_DFL:
+                signal.raise_signal(pending[0])
 
 
 def remove_partial(out_dir) -> None:
