@@ -84,24 +84,29 @@ class DaskMap:
         """The ``chunk`` to give ``run_study`` for ``n_cases`` on this cluster."""
         return chunk_size(n_cases, self.threads)
 
-    def __call__(self, function, groups) -> list[list[dict]]:
+    def __call__(self, function, groups):
+        """The rows of each group, group by group as they come back (not in the order
+        given: ``run_study`` sorts the rows by case), so that the groups finished before
+        an interrupt are kept."""
         from distributed import as_completed
 
         groups = list(groups)
         futures = self.client.map(function, groups, pure=False, retries=1)
         unit = {f.key: g for f, g in zip(futures, groups)}
-        rows = {}
-        for future in as_completed(futures):
-            group = unit[future.key]
-            if future.status == "finished":
-                rows[future.key] = future.result()
-            else:                       # raised twice, or its workers were lost too often
-                try:
-                    error = future.exception()
-                except Exception as e:  # noqa: BLE001 — cancelled: the reason is the error
-                    error = e
-                rows[future.key] = failed_rows(group, error)
-            future.release()
-            if self.progress is not None:
-                self.progress(len(group.cases))
-        return [rows[f.key] for f in futures]
+        try:
+            for future in as_completed(futures):
+                group = unit[future.key]
+                if future.status == "finished":
+                    rows = future.result()
+                else:                   # raised twice, or its workers were lost too often
+                    try:
+                        error = future.exception()
+                    except Exception as e:  # noqa: BLE001 — cancelled: the reason is the error
+                        error = e
+                    rows = failed_rows(group, error)
+                future.release()
+                if self.progress is not None:
+                    self.progress(len(group.cases))
+                yield rows
+        finally:                        # interrupted: what is still running is dropped
+            self.client.cancel([f for f in futures if not f.done()])

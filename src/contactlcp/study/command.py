@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -79,7 +80,8 @@ def cmd_study(args: argparse.Namespace) -> int:
                          "interfaces.<name>.friction=0.2:0.6:9) or a [study] table")
     study = make_study(doc, vary, zipped, args.model, where)
     out = Path(args.out or "study")
-    result_files.prepare_output_dir(out, study_files.STUDY_FILES)
+    result_files.prepare_output_dir(out, study_files.STUDY_FILES, option="--out",
+                                    inputs=(args.model,))
     n = len(study.cases)
     print(f"study of {args.model}: {n} {'case' if n == 1 else 'cases'} "
           f"({'zipped' if study.zip else 'grid'}; "
@@ -105,17 +107,24 @@ def cmd_study(args: argparse.Namespace) -> int:
                 result = run_study(doc, file, study, share=share, map=dmap,
                                    chunk=dmap.chunk(n))
         result.source = args.model
-    paths = [study_files.write_csv(result, out / "study.csv")]
-    if not args.no_figures:
-        from contactlcp.study.plots import save_figures
-        paths += save_figures(result, out)
-    if args.report:
-        from contactlcp.study.report import study_report
-        paths.append(study_report(result, out / "study_report.html",
-                                  [p for p in paths if p.suffix == ".png"], executor))
-    paths.append(study_files.write_json(result, out / "study.json",
-                                        files=[p.name for p in paths] + ["study.json"],
-                                        executor=executor))
+    def write(d: Path) -> list[Path]:  # into a temporary folder, moved in when complete
+        paths = [study_files.write_csv(result, d / "study.csv")]
+        if not args.no_figures and result.rows:
+            from contactlcp.study.plots import save_figures
+            paths += save_figures(result, d)
+        if args.report:
+            from contactlcp.study.report import study_report
+            paths.append(study_report(result, d / "study_report.html",
+                                      [p for p in paths if p.suffix == ".png"], executor))
+        return paths
+    from contactlcp.study.files import summary as study_summary
+    paths = result_files.write_outputs(out, [write], study_summary(result, executor=executor),
+                                       manifest="study.json")
+    if result.interrupted:
+        print(f"  study interrupted ({result.interrupted}) after {len(result.rows)} of {n} "
+              f"cases: the finished cases are in {out}/ (study.csv, study.json marked "
+              "incomplete)", file=sys.stderr)
+        return 128 + int(getattr(signal, result.interrupted))
     counts = ", ".join(f"{k} {v}" for k, v in sorted(result.counts().items()))
     print(f"  {n} cases in {_fmt_seconds(result.seconds)} "
           f"({result.seconds / max(n, 1):.3g} s per case; {result.groups} prepared "

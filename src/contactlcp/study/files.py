@@ -110,6 +110,9 @@ def summary(result: StudyResult, **extra) -> dict:
     out = {
         "source": result.source, "title": result.title,
         "units": units_of(result.units)["system"],
+        # an interrupted study keeps its finished cases: "complete" says whether that is all
+        "complete": result.complete, "cases_planned": len(s.cases),
+        "interrupted": result.interrupted,
         "cases": len(result.rows), "status": result.counts(),
         "cases_without_solution": result.failed,
         "parameters": [{"path": p.path, "resolved": p.target.canonical,

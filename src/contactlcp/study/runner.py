@@ -38,8 +38,10 @@ sent back) is a row per case with status ``"failed"`` and the error
 
 from __future__ import annotations
 
+import builtins
 import functools
 import math
+import signal
 import time
 import traceback
 from dataclasses import dataclass, field, replace
@@ -52,7 +54,7 @@ from contactlcp.contact.formulation import contact_lcp
 from contactlcp.contact.interface import COULOMB, MAX_FRICTION
 from contactlcp.contact.pairs import build_pairs, without_fixed_pairs
 from contactlcp.contact.sanity import model_warnings
-from contactlcp.errors import ModelError
+from contactlcp.errors import Interrupted, ModelError
 from contactlcp.io.fields import is_finite
 from contactlcp.io.model_file import ModelFile, build
 from contactlcp.study.outputs import case_outputs
@@ -106,6 +108,14 @@ class StudyResult:
     units: dict = field(default_factory=dict)
     title: str = ""
     source: str = ""
+    #: the signal that stopped the study before every case ran ("SIGINT", "SIGTERM"), or
+    #: None: ``rows`` then holds the cases finished until then
+    interrupted: str | None = None
+
+    @property
+    def complete(self) -> bool:
+        """Every case of the study ran."""
+        return self.interrupted is None and len(self.rows) == len(self.study.cases)
 
     def counts(self) -> dict[str, int]:
         out: dict[str, int] = {}
@@ -291,9 +301,10 @@ def _number(v):
 
 def run_group(doc: dict, file: str, group: Group, algorithm: str | None = None,
               max_steps: int | None = None, open_ended: bool = False,
-              progress=None) -> list[dict]:
+              progress=None, sink: list | None = None) -> list[dict]:
     """The rows of a group's cases (see :func:`run_study`). ``progress(case index)`` is
-    called after each case."""
+    called after each case; each row is also appended to ``sink`` when given (in this
+    process: the cases finished before an interrupt are kept)."""
     base = _Base(doc, file, group.cases[0]) if group.share else None
     rows = []
     for case in group.cases:
@@ -317,6 +328,8 @@ def run_group(doc: dict, file: str, group: Group, algorithm: str | None = None,
                                          f"({where.filename.rsplit('/', 1)[-1]}:{where.lineno})"})
         row["seconds"] = time.perf_counter() - t0
         rows.append(row)
+        if sink is not None:
+            sink.append(row)
         if progress is not None:
             progress(case.index)
     return rows
@@ -341,15 +354,24 @@ def run_study(doc: dict, file: str, study: Study, *, share: bool = True, map=map
     groups = plan(study, share)
     if chunk is not None:
         groups = split(groups, chunk)
+    here = map is builtins.map              # the cases run in this process, in turn
+    rows: list[dict] = []
     work = functools.partial(run_group, doc, file, algorithm=algorithm,
                              max_steps=max_steps, open_ended=_open_ended(doc),
-                             progress=progress)
-    rows = [r for rows in map(work, groups) for r in rows]
+                             progress=progress, sink=rows if here else None)
+    interrupted = None
+    try:
+        for done in map(work, groups):   # an executor may give the groups in any order
+            if not here:
+                rows += done
+    except (KeyboardInterrupt, Interrupted) as exc:  # the finished cases are kept
+        interrupted = signal.Signals(getattr(exc, "signum", signal.SIGINT)).name
     rows.sort(key=lambda r: r["case"])
     units = doc.get("units") if isinstance(doc.get("units"), dict) else {}
     title = doc.get("title") if isinstance(doc.get("title"), str) else ""
     return StudyResult(study, rows, time.perf_counter() - t0, len(groups), share,
-                       {k: v for k, v in units.items() if k != "note"}, title, file)
+                       {k: v for k, v in units.items() if k != "note"}, title, file,
+                       interrupted=interrupted)
 
 
 def is_missing(v) -> bool:
