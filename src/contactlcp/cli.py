@@ -491,8 +491,9 @@ def build_parser() -> argparse.ArgumentParser:
     solve_p.add_argument("--max-steps", type=int, metavar="N",
                          help="step limit (default: the file's [solver] max_steps)")
     solve_p.add_argument("--out", metavar="DIR", help="write the result files here "
-                         "(created if missing; contactlcp's files of an earlier run there "
-                         "are removed, other files stay; summary.json lists the files)")
+                         "(created if missing; a new or empty folder, or one an earlier "
+                         "run wrote: the files its summary.json lists are replaced, "
+                         "every other file stays)")
     solve_p.add_argument("--no-figures", action="store_true",
                          help="with --out: leave out the PNG figures")
     solve_p.add_argument("--stress-unit", default="auto", metavar="UNIT|auto",
@@ -531,7 +532,8 @@ def build_parser() -> argparse.ArgumentParser:
                          help="pair the parameters' values (equal lengths) instead of the "
                          "grid of all combinations")
     study_p.add_argument("--out", metavar="DIR", help="write the files here (default: "
-                         "./study)")
+                         "./study; a new or empty folder, or one an earlier run wrote: "
+                         "only the files its study.json lists are replaced)")
     study_p.add_argument("--no-figures", action="store_true", help="leave out the figures")
     study_p.add_argument("--report", action="store_true",
                          help="also write study_report.html: one self-contained page with "
@@ -570,8 +572,8 @@ def build_parser() -> argparse.ArgumentParser:
                           "the results."),
                           epilog=EXIT_CODES)
     demo.add_argument("--out", metavar="DIR", help="write contact_<algorithm>.csv and "
-                      "summary.json here (contactlcp's files of an earlier run there are "
-                      "removed, other files stay)")
+                      "summary.json here (a new or empty folder, or one an earlier run "
+                      "wrote: only the files its manifest lists are replaced)")
     demo.set_defaults(func=cmd_demo)
     verify = sub.add_parser("verify", help="run the verification suite and print its table",
                             formatter_class=fmt,
@@ -589,9 +591,10 @@ def build_parser() -> argparse.ArgumentParser:
     verify.add_argument("--case", action="append", metavar="NAME",
                         help="run only this case (repeatable): " + ", ".join(CASES))
     verify.add_argument("--out", metavar="DIR", help="write verification.md, "
-                        "verification.csv and the figures (figures/*.png) here "
-                        "(contactlcp's files of an earlier run there are removed, other "
-                        "files stay)")
+                        "verification.csv, verification.json (the list of files) and the "
+                        "figures (figures/*.png) here (a new or empty folder, or one an "
+                        "earlier run wrote: only the files its manifest lists are "
+                        "replaced)")
     verify.set_defaults(func=cmd_verify)
     return parser
 
