@@ -67,6 +67,11 @@ class PairTable:
     #: the pairs whose friction limit is a given force (Tresca), open or closed; None
     #: when unknown (then a limit below the reported zeros counts as none)
     given_limit: np.ndarray | None = None
+    #: the rigid motions the closed pairs leave undetermined (a disk on one contact point
+    #: can roll about it at no cost), one ``(bodies, motion)`` each, e.g.
+    #: ``(("disk",), "rotation about (0, 0)")``: the displacements are given with the
+    #: least such motion (:func:`least_free_motion`)
+    free_motions: tuple = ()
 
     def __post_init__(self):
         if self.since_reference is None:
@@ -113,6 +118,63 @@ class PairTable:
                        slip=floor(self.slip, d_floor, everywhere), sigma_n=sigma_n, tau=tau,
                        limit=floor(self.limit, f_floor, no_limit),
                        since_reference=floor(self.since_reference, d_floor, everywhere))
+
+
+def least_free_motion(basic: BasicSystem, held: np.ndarray, u: np.ndarray,
+                      gap: np.ndarray) -> tuple[np.ndarray, tuple]:
+    """``(u, motions)``: the displacement ``u`` (all DOFs) with the rigid motions that the
+    ``held`` links (a mask over the links: the closed pairs' normal and tangential links)
+    leave undetermined set to the least displacement, and the words for them.
+
+    A part held by its supports against none of its rigid motions and by its closed
+    pairs against only some (a disk on one contact point, a roller on a line of pairs
+    that meets one point) can move along the others at no cost: no force and no closed
+    gap changes. The LCP's forces are the answer; its displacements carry an arbitrary
+    multiple of such a motion (a disk on a flat showed a rolling rotation of 8.8e-3 rad
+    under a load through its contact). The motion ``T N β`` (``N`` the null space of the
+    held links' ``V = B T``) is taken with ``β`` minimising ``|u + T N β|`` over the free
+    DOFs (for a symmetric body and load: the symmetric answer), and shortened where it
+    would close an open gap (``gap`` of every pair, before). ``motions`` is one
+    ``(bodies, words)`` per part that has such a motion, as
+    :func:`contactlcp.fem.describe_motions` says them ("rotation about (x, y)")."""
+    modes = basic.modes
+    if modes.k == 0:
+        return u, ()
+    V = basic._links_in_modes()
+    VA = V[np.asarray(held, bool)]
+    if VA.shape[0]:
+        _, sv, vt = np.linalg.svd(VA, full_matrices=True)
+        rank = int((sv > 1e-9 * max(float(sv[0]) if sv.size else 0.0, 1e-300)).sum())
+        N = vt[rank:].T
+    else:
+        N = np.eye(modes.k)
+    if N.shape[1] == 0:
+        return u, ()
+    s = basic.system
+    TN = modes.T @ N                                     # free DOFs × free motions
+    beta = np.linalg.lstsq(TN, -u[s.free], rcond=None)[0]
+    m = basic.pairs.m
+    dgap = (V @ (N @ beta))[:m]                          # the gaps' change (link rows n·δ)
+    step = 1.0
+    closing = (dgap < 0) & ~np.asarray(held, bool)[:m]   # held gaps move by round-off
+    if np.any(closing):
+        room = np.maximum(gap[closing], 0.0) / -dgap[closing]
+        step = float(min(1.0, room.min()))
+    out = u.copy()
+    out[s.free] += TN @ (step * beta)
+    words = []
+    for motion, k0, k1 in modes.parts:
+        block = N[k0:k1]
+        if not np.any(np.abs(block) > 1e-12):
+            continue
+        rows = np.linalg.svd(block.T @ np.asarray(motion.basis), full_matrices=False)[2]
+        rows = rows[:np.linalg.matrix_rank(block)]
+        X = s.dofs.coords[motion.nodes]
+        scale = max(float(np.ptp(X, axis=0).max()), 1e-300)
+        from contactlcp.fem import describe_motions
+        words.append((tuple(motion.bodies), ", ".join(
+            describe_motions(rows, np.asarray(motion.centre), scale))))
+    return out, tuple(words)
 
 
 def _relative_motion(pairs: Pairs, dofmap, u: np.ndarray) -> np.ndarray:
@@ -213,6 +275,10 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float,
         x_field = x_lcp
     delta = _relative_motion(pairs, dofmap, u)
     gap = pairs.g0 + np.einsum("ij,ij->i", delta, pairs.normal)
+    u, free_motions = least_free_motion(basic, active, u, gap)
+    if free_motions:
+        delta = _relative_motion(pairs, dofmap, u)
+        gap = pairs.g0 + np.einsum("ij,ij->i", delta, pairs.normal)
     slip = np.einsum("ij,ij->i", delta, pairs.tangent)
     since = slip - reference
     if slip_total is not None:
@@ -259,7 +325,7 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float,
     table = PairTable(x_n=x_n, x_t=x_t, gap=gap, slip=slip, state=state, direction=direction,
                       sigma_n=sigma_n, tau=tau, limit=limit, since_reference=since,
                       force_scale=fscale, displacement_scale=dscale,
-                      given_limit=pairs.kind == TRESCA)
+                      given_limit=pairs.kind == TRESCA, free_motions=free_motions)
 
     checks = _all_checks(CheckInput(system, pairs, table, reactions, contact, x, x_field,
                                     z[:m], scales))

@@ -115,14 +115,32 @@ def result_warnings(result) -> list[str]:
     (typically E in MPa or GPa while the loads are in N, or a load in N given in kN)."""
     if result.solution is None:
         return []
+    out = free_motion_warnings(result)
     big = largest_displacement(result.solution)
     if big is None or big["model_size"] <= 0:
-        return []
+        return out
     umax, size = big["value"], big["model_size"]
     if umax <= SMALL_DISPLACEMENT * size:
-        return []
-    return [f"the largest displacement, {umax:.4g} at node {big['node']} of body "
+        return out
+    return out + [f"the largest displacement, {umax:.4g} at node {big['node']} of body "
             f"{big['body']!r} ({big['x']:.4g}, {big['y']:.4g}), is {umax / size:.3g} times "
             f"the model size ({size:.4g}): small-displacement theory does not hold there. "
             "Check that Young's moduli, loads and lengths are in one consistent set of "
             "units (e.g. E in Pa with loads in N and lengths in m, not E in MPa)"]
+
+
+def free_motion_warnings(result) -> list[str]:
+    """A warning per part that its closed contacts hold against some rigid motions only
+    (:attr:`~contactlcp.contact.recovery.PairTable.free_motions`): the forces are
+    determined, its position along that motion is not."""
+    table = getattr(result, "table", None)
+    out = []
+    for bodies, motion in getattr(table, "free_motions", ()) or ():
+        who = ("body " if len(bodies) == 1 else "bodies ") + ", ".join(
+            repr(b) for b in bodies)
+        out.append(f"{who}: nothing holds it against {motion} (no support, and its closed "
+                   f"contacts do not resist it): the contact forces are determined, but "
+                   f"not its position along that motion, which costs no force; the "
+                   f"displacements are given with the least such motion. Add a support "
+                   f"against it (or a contact that does) if the displacements matter")
+    return out
