@@ -54,14 +54,17 @@ def side_warnings(iface, A, la, xa, na_out, na_norm, n, g, user_n, nb_geom) -> l
                     "contact normal points from side B into side A (e.g. normal = [0, 1] for "
                     "a body A resting on B). A reversed normal makes the contact pull "
                     "instead of push, and the model a mechanism")
-    if g.size and np.any(g > 0):
+    if g.size and np.all(g > 0):
+        # the closest approach, not the farthest node: a curved side A (a roller's arc, a
+        # disk) has nodes as far from B as the body is deep by its very shape, while a
+        # side on the wrong face is far apart everywhere
         extent = float(np.ptp(A.mesh.nodes @ n.mean(axis=0))) if A.mesh.n_nodes > 1 else 0.0
-        i = int(np.argmax(g))
+        i = int(np.argmin(g))
         if extent > 0 and g[i] > 0.5 * extent:
             out.append(
-                f"{where}: the initial gap at node {la[i]} of body {A.name!r} "
-                f"({xa[i, 0]:.4g}, {xa[i, 1]:.4g}) is {g[i]:.4g}, more than half the depth of "
-                f"the body itself ({extent:.4g}) along the normal: the two sides are far "
+                f"{where}: the smallest initial gap, at node {la[i]} of body {A.name!r} "
+                f"({xa[i, 0]:.4g}, {xa[i, 1]:.4g}), is {g[i]:.4g}, more than half the depth "
+                f"of the body itself ({extent:.4g}) along the normal: the two sides are far "
                 "apart. Check the sides (side A on the face that touches side B) and the gap")
     return out
 
