@@ -30,6 +30,19 @@ def test_side_a_on_the_top_of_the_block_is_flagged():
     assert "initial gap" in text and "more than half the depth of the body" in text
 
 
+def test_a_curved_side_whose_ends_are_far_from_b_is_not_flagged():
+    """The shipped roller_on_block.toml: the arc's ends stand the segment's height (0.02 m,
+    the roller's whole depth) above the block, by the roller's shape; its lowest node
+    touches. Before, its farthest node raised "the two sides are far apart"."""
+    from contactlcp.contact.pairs import build_pairs   # noqa: F401  (pairs only)
+    from contactlcp.io import load_model
+    mf = load_model(Path(__file__).parents[2] / "examples" / "roller_on_block.toml")
+    prep = mf.prepare()
+    assert not [w for w in prep.warnings if "far apart" in w]
+    assert float(prep.pairs.g0.max()) == pytest.approx(0.02, rel=1e-6)   # the ends
+    assert float(prep.pairs.g0.min()) < 1e-9                              # the touch
+
+
 def test_young_modulus_in_mpa_is_flagged_by_the_displacement():
     res = solved(BASE.replace("E = 30.0e9", "E = 30.0e3"))
     assert res.status == "solved"
