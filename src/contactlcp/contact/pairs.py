@@ -390,6 +390,35 @@ def _full_edges(iface: Interface, body, edges: np.ndarray, nodes: np.ndarray):
     return np.searchsorted(nodes, full), body.kind.trace.shape
 
 
+#: a surface segment shorter than this fraction of the longest one on its side is a sliver
+#: (graded meshes reach 1e-2 to 1e-3; a collapsed element edge is 1e-6 and less)
+SLIVER = 1e-5
+
+
+def _no_sliver(iface: Interface, side: str, body, local, X, edges) -> None:
+    """A ModelError where a surface segment of a weighted side (rows of ``edges``: start,
+    [midside,] end, into ``X``) is a sliver: a 1e-8-wide element on side A of a mortar
+    interface passed its checks with a peak σn of 1.3e7 MPa at one pair, a contact
+    stress of no meaning over a length of no size."""
+    if len(edges) < 2:
+        return
+    L = np.hypot(*(X[edges[:, -1]] - X[edges[:, 0]]).T)
+    top = float(L.max())
+    bad = np.flatnonzero(L < SLIVER * top)
+    if bad.size == 0:
+        return
+    k = int(bad[np.argmin(L[bad])])
+    i, j = (int(local[edges[k, 0]]), int(local[edges[k, -1]]))
+    (xi, yi), (xj, yj) = X[edges[k, 0]], X[edges[k, -1]]
+    more = f" ({bad.size - 1} more)" if bad.size > 1 else ""
+    raise ModelError(
+        f"interface {iface.name!r}: side {side} (body {body.name!r}) has a segment of "
+        f"length {L[k]:.3g} between nodes {i} ({xi:.6g}, {yi:.6g}) and {j} ({xj:.6g}, "
+        f"{yj:.6g}), {L[k] / top:.1e} of its longest ({top:.3g}){more}: a sliver element "
+        "at the contact surface, whose contact stress would have no meaning; merge the two "
+        "nodes or remesh that part of the surface")
+
+
 def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_near, user_n,
                    size: float):
     """Side B as weighted nodes for every node of side A (mortar or node to segment):
@@ -415,9 +444,12 @@ def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_ne
                              "contact; give contiguous side nodes, or method = "
                              "'node-to-segment'")
         pos_a, shape_a = _full_edges(iface, A, ea, la)
+        _no_sliver(iface, "A", A, la, xa, pos_a)
+        _no_sliver(iface, "B", B, lb, xb, pos_b)
         w = mortar_weights(xa, pos_a, n, xb, pos_b, shape_a=shape_a, shape_b=shape_b)
         keep, b_loc, b_w, g, trib = w.keep, w.b_nodes, w.b_weights, w.gap, w.D
     else:
+        _no_sliver(iface, "B", B, lb, xb, pos_b)
         w = segment_projection(xa, n, xb, pos_b, shape_b=shape_b)
         keep, b_loc, b_w, g, trib = w.keep, w.b_nodes, w.b_weights, w.gap, None
     if keep.size != la.size:
