@@ -390,6 +390,44 @@ def _full_edges(iface: Interface, body, edges: np.ndarray, nodes: np.ndarray):
     return np.searchsorted(nodes, full), body.kind.trace.shape
 
 
+def _on_side_a_surface(iface: Interface, A, la, miss, pos_a) -> None:
+    """A ModelError naming the nodes of a mortar side A (``la[miss]``, the ones without a
+    link) that are on no edge of the side, and why: a second-order side that ends on a
+    midside node, an interior node, or a boundary node with no neighbour on the side.
+    Such a node has no surface to carry a contact stress, whatever side B is ("meet no
+    segment of side B … widen side B" said the wrong thing)."""
+    off = miss[~np.isin(miss, pos_a)]
+    if off.size == 0:
+        return
+    X = A.mesh.nodes
+    ends = selection.boundary_edges(A)
+    full = (oriented_edges(A, ends, f"interface {iface.name!r}")[0]
+            if len(A.kind.edges[0]) > 2 and ends.size else ends)
+    side = set(int(n) for n in la)
+    said = []
+    for i in la[off][:6]:
+        i = int(i)
+        at = f"node {i} ({X[i, 0]:.6g}, {X[i, 1]:.6g})"
+        mid = np.flatnonzero((full[:, 1:-1] == i).any(axis=1)) if full.shape[1] > 2 else []
+        if len(mid):
+            e = full[mid[0]]
+            other = [int(n) for n in (e[0], e[-1]) if int(n) not in side]
+            said.append(f"{at} is the midside node of an edge whose end node "
+                        f"{' and '.join(map(str, other))} is not on side A: the side ends "
+                        "on a midside node; add the edge's end node to side A or leave the "
+                        "midside node out")
+        elif not np.isin(i, ends):
+            said.append(f"{at} is not on the boundary of body {A.name!r} (an interior "
+                        "node): a contact side is a surface; leave it out")
+        else:
+            said.append(f"{at} has no neighbour on side A along the boundary, so no edge of "
+                        "the side: add its neighbours or leave it out")
+    more = f"; and {off.size - 6} more" if off.size > 6 else ""
+    raise ModelError(f"interface {iface.name!r}: side A (body {A.name!r}) has "
+                     f"{off.size} node(s) on no edge of the side (mortar contact lives on "
+                     f"the side's edges): " + "; ".join(said) + more)
+
+
 #: a surface segment shorter than this fraction of the longest one on its side is a sliver
 #: (graded meshes reach 1e-2 to 1e-3; a collapsed element edge is 1e-6 and less)
 SLIVER = 1e-5
@@ -454,6 +492,8 @@ def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_ne
         keep, b_loc, b_w, g, trib = w.keep, w.b_nodes, w.b_weights, w.gap, None
     if keep.size != la.size:
         miss = np.setdiff1d(np.arange(la.size), keep)
+        if method == "mortar" and A.is_continuum:
+            _on_side_a_surface(iface, A, la, miss, pos_a)
         bad = la[miss]
         raise ModelError(
             f"interface {iface.name!r}: {bad.size} node(s) of side A (body {A.name!r}) meet "
