@@ -9,6 +9,7 @@ the checks that every result carries.
 
 from __future__ import annotations
 
+import numbers
 import time
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -27,16 +28,22 @@ from contactlcp.errors import ModelError
 from contactlcp.algorithms import ALGORITHMS, algorithm as registered
 from contactlcp.lcp import LCPResult, Status
 from contactlcp.memory import PeakMemory
+from contactlcp.readonly import read_only
 
 __all__ = ["ContactModel", "ContactResult", "Internals", "PreparedModel", "prepare", "solve", "ALGORITHMS",
-           "CHECK_LIMITS"]
+           "CHECK_LIMITS", "failing_checks"]
 
 #: a result passes its checks when every check is at most this (relative values). They
 #: are checks of the reported result itself (the final working scheme solved in the
 #: finite-element space); "gap consistency" and "force consistency" compare it with the
 #: LCP's own values and are shown for information: with gaps far larger than the elastic
-#: displacements the LCP's forces carry round-off of R g0 that the result does not
+#: displacements the LCP's forces carry round-off of R g0 that the result does not.
+#: "nodal residual" (K u − f − f_contact node by node, contact/checks.py) comes first:
+#: at most 1.6e-13 on every correct result of the examples, the verification suite and
+#: the contact tests, 5e-2 on a prescribed rotation with the wrong sign, 3e-7 for one
+#: pair force off by 1e-6 of the load
 CHECK_LIMITS = {
+    "nodal residual": 1e-10,
     "equilibrium": 1e-8,
     "body equilibrium": 1e-8,
     "penetration": 1e-9,
@@ -46,15 +53,21 @@ CHECK_LIMITS = {
 }
 
 
+def failing_checks(checks: dict[str, float]) -> list[str]:
+    """The checks of :data:`CHECK_LIMITS` that ``checks`` does not pass: above their
+    limit, not a number (a check that overflowed is no pass), or missing."""
+    return [k for k, v in CHECK_LIMITS.items() if not (k in checks and checks[k] <= v)]
+
+
 @dataclass
 class ContactModel:
     """A finite-element model with contact interfaces and the load case to solve
     (``case``: a name, ``{name: factor}``, or None for every case with factor 1).
 
     ``stages``: a load history (:class:`~contactlcp.stages.Stage` list); when given,
-    :func:`solve` follows it (``case`` is then ignored: every case starts at factor 0)
-    and returns a :class:`~contactlcp.stages.HistoryResult`. ``monitor`` the
-    displacement its curves are drawn against."""
+    :func:`solve` follows it and returns a :class:`~contactlcp.stages.HistoryResult`
+    (``case`` must then be None: every case starts at factor 0 and the stages set the
+    factors). ``monitor`` the displacement its curves are drawn against."""
 
     model: fem.Model
     interfaces: list[Interface] = field(default_factory=list)
@@ -144,9 +157,7 @@ class ContactResult:
     def checks_pass(self) -> bool:
         """Every check was computed and is within its limit (False without a solution:
         a check that was never made has not passed)."""
-        return (self.table is not None
-                and all(k in self.checks and self.checks[k] <= v
-                        for k, v in CHECK_LIMITS.items()))
+        return self.table is not None and not failing_checks(self.checks)
 
     @property
     def zones(self) -> dict[str, int]:
@@ -159,9 +170,8 @@ class ContactResult:
         checked`` without a solution)."""
         if self.table is None:
             return "not checked"
-        bad = [f"{k} {self.checks[k]:.1e} > {v:.0e}" if k in self.checks else f"{k} missing"
-               for k, v in CHECK_LIMITS.items()
-               if k not in self.checks or self.checks[k] > v]
+        bad = [f"{k} {self.checks[k]:.1e} > {CHECK_LIMITS[k]:.0e}" if k in self.checks
+               else f"{k} missing" for k in failing_checks(self.checks)]
         return (f"all {len(CHECK_LIMITS)} checks within their limits" if not bad
                 else "FAILED: " + ", ".join(bad))
 
@@ -195,7 +205,9 @@ class PreparedModel:
     ``basic`` the factorized basic system with ``R`` and ``R_F``, ``lcp`` the friction
     LCP; ``warnings`` likely mistakes in the data (the model is valid, but probably not
     what was meant); ``timings`` seconds per phase, ``memory`` the peak resident memory
-    of the process in each [MB]."""
+    of the process in each [MB]; ``case`` the load case it was assembled for (as given
+    to :func:`prepare`), ``stages`` and ``monitor`` the load history of its
+    :class:`ContactModel`, which :func:`solve` follows."""
 
     model: fem.Model
     interfaces: list[Interface]
@@ -209,6 +221,9 @@ class PreparedModel:
     #: every pair matched, before the supported ones were left out
     all_pairs: Pairs | None = None
     memory: dict[str, float] = field(default_factory=dict)
+    case: str | dict | None = None
+    stages: list | None = None
+    monitor: object | None = None
 
     def load_resultants(self) -> dict[str, np.ndarray]:
         """Resultant ``(Fx, Fy, M about the origin)`` of each load case of the model
@@ -222,6 +237,13 @@ class PreparedModel:
 
 
 def _split(model, interfaces, case):
+    if isinstance(model, PreparedModel):
+        raise ModelError("model: this model is prepared already; solve it with "
+                         "contactlcp.solve(prepared)")
+    if not isinstance(model, (ContactModel, fem.Model)):
+        raise ModelError(f"model: expected a contactlcp.ContactModel, a fem.Model with its "
+                         f"interfaces, or (to solve) a PreparedModel from contactlcp.prepare; "
+                         f"got {_short(model)}")
     if isinstance(model, ContactModel):
         fem_model = model.model
         interfaces = list(model.interfaces) if interfaces is None else list(interfaces)
@@ -247,6 +269,49 @@ def zones_phrase(counts: dict) -> str:
     return ", ".join(parts)
 
 
+_CASE_WITH_STAGES = ("case: a load history starts every case at factor 0 and its stages set "
+                     "the factors, so it takes no case; leave case out (None), or name the "
+                     "case in a stage's factors, e.g. Stage(\"weight\", {\"weight\": 1.0})")
+
+
+def _short(value) -> str:
+    """``value`` for a message: its repr, cut at 60 characters."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _positive_int(value, name: str) -> int | None:
+    """``value`` as an int: a positive integer (a numpy integer too, not a bool), or
+    None (the default)."""
+    if value is None:
+        return None
+    if (isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral)
+            or value < 1):
+        raise ModelError(f"{name} must be a positive integer (or None for the default), got "
+                         f"{_short(value)}")
+    return int(value)
+
+
+def _one(given, own, name: str):
+    """``given`` or, when None, the model's ``own``; both given is an error unless they
+    are the same (one would be ignored)."""
+    if given is None:
+        return own
+    if own is not None and given is not own and not _same(given, own):
+        raise ModelError(f"{name}: given to solve, but the model has its own {name} "
+                         f"(ContactModel.{name}, kept by prepare): give them in one place (for "
+                         f"another {name} on the same prepared model: "
+                         f"dataclasses.replace(prepared, {name}=...))")
+    return given
+
+
+def _same(a, b) -> bool:
+    try:
+        return bool(a == b)
+    except Exception:  # noqa: BLE001 — objects that do not compare are not the same
+        return False
+
+
 def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | None = None,
             *, case=None) -> PreparedModel:
     """Assemble a contact model up to the LCP: the finite-element system, the pairs,
@@ -254,6 +319,10 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
     wrong with the input is found here (:class:`~contactlcp.errors.ModelError`), so a
     prepared model can be solved; ``contactlcp check`` runs exactly this."""
     fem_model, interfaces, case = _split(model, interfaces, case)
+    stages, monitor = ((model.stages, model.monitor) if isinstance(model, ContactModel)
+                       else (None, None))
+    if stages is not None and case is not None:
+        raise ModelError(_CASE_WITH_STAGES)
     timings, memory = {}, {}
     t0 = time.perf_counter()
     with PeakMemory() as mem:
@@ -281,13 +350,15 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
     memory["lcp matrix"] = mem.peak_mb
     warnings = list(pairs.warnings) + model_warnings(system)
     return PreparedModel(fem_model, interfaces, system, pairs, basic, lcp, notes, warnings,
-                         timings, all_pairs, memory)
+                         timings, all_pairs, memory, case, stages, monitor)
 
 
 def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactResult:
     """One algorithm on a prepared model, its verdict as it stands."""
     timings, memory = dict(prep.timings), dict(prep.memory)
-    lcp, basic, pairs = prep.lcp, prep.basic, prep.pairs
+    # the solver and the result get read-only views: neither can write into the
+    # prepared model, which the next solve of it reuses
+    lcp, basic, pairs = read_only((prep.lcp, prep.basic, prep.pairs))
     t2 = time.perf_counter()
     alg = registered(algorithm)
     with PeakMemory() as mem:
@@ -319,8 +390,8 @@ def _verdict(out: ContactResult, res: LCPResult, alg) -> None:
                        f"{zones_phrase(counts)}.")
         if not out.checks_pass:
             # never a silent wrong answer: a solution that fails its checks is no solution
-            bad = [f"{k} = {checks[k]:.2e} > {v:.0e}" for k, v in CHECK_LIMITS.items()
-                   if checks.get(k, 0.0) > v]
+            bad = [f"{k} = {checks.get(k, float('nan')):.2e} > {CHECK_LIMITS[k]:.0e}"
+                   for k in failing_checks(checks)]
             out.status = "failed"
             out.message = (f"The LCP path ended after {res.steps} steps, but the result fails "
                            f"its checks ({', '.join(bad)}): numerical trouble, not a "
@@ -433,14 +504,39 @@ def solve(model: ContactModel | fem.Model | PreparedModel,
     ``stages`` (or ``model.stages``): a load history (:mod:`contactlcp.stages`), followed
     exactly, event by event (:mod:`contactlcp.history`); the result is then a
     :class:`~contactlcp.stages.HistoryResult` (``monitor``: the displacement of its
-    curves). Without stages the single-shot algorithms run as they always have."""
-    if algorithm not in ALGORITHMS:
-        raise ModelError(f"algorithm = {algorithm!r}: expected one of {list(ALGORITHMS)}")
-    if isinstance(model, ContactModel):
-        stages = model.stages if stages is None else stages
-        monitor = model.monitor if monitor is None else monitor
-    prep = model if isinstance(model, PreparedModel) else prepare(model, interfaces, case=case)
-    if stages:
+    curves). Without stages the single-shot algorithms run as they always have.
+
+    Nothing given is ignored: ``case`` and ``interfaces`` go to :func:`prepare` (a
+    prepared model has them), stages come from the model or from ``stages`` (not
+    both, unless the same), ``monitor`` needs stages and a history takes no ``case``.
+    ``max_steps`` is a positive integer (a numpy integer too) or None for the default
+    limit."""
+    if not (isinstance(algorithm, str) and algorithm in ALGORITHMS):
+        raise ModelError(f"algorithm = {_short(algorithm)}: expected one of {list(ALGORITHMS)}")
+    max_steps = _positive_int(max_steps, "max_steps")
+    if progress is not None and not callable(progress):
+        raise ModelError(f"progress: expected a function progress(steps, parameter) or None, "
+                         f"got {_short(progress)}")
+    if not isinstance(confirm, (bool, np.bool_)):
+        raise ModelError(f"confirm: expected True or False, got {_short(confirm)}")
+    if isinstance(model, PreparedModel):
+        for name, value in (("interfaces", interfaces), ("case", case)):
+            if value is not None:
+                raise ModelError(f"{name}: the model is prepared already, with its {name}; "
+                                 f"give {name} to contactlcp.prepare(model, ..., {name}=...), "
+                                 "not to solve")
+        prep = model
+    else:
+        prep = prepare(model, interfaces, case=case)
+    stages = _one(stages, prep.stages, "stages")
+    monitor = _one(monitor, prep.monitor, "monitor")
+    if stages is None and monitor is not None:
+        raise ModelError("monitor: the displacement a load history's curves are drawn "
+                         "against; there are no stages, so there is no history: give "
+                         "stages=[...], or leave monitor out")
+    if stages is not None:
+        if prep.case is not None:
+            raise ModelError(_CASE_WITH_STAGES)
         from contactlcp.history import solve_history
         return solve_history(prep, stages, monitor, max_steps=max_steps, progress=progress)
     result = _run(prep, algorithm, max_steps, progress)

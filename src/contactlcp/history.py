@@ -17,7 +17,8 @@ from dataclasses import replace
 import numpy as np
 
 from contactlcp import fem
-from contactlcp.analysis import CHECK_LIMITS, ContactResult, Internals, PreparedModel
+from contactlcp.analysis import (CHECK_LIMITS, ContactResult, Internals, PreparedModel,
+                                 failing_checks)
 from contactlcp.contact.evolution import JUMP, Change, Evolution, _Singular
 from contactlcp.contact.formulation import limit_term, load_term
 from contactlcp.contact.recovery import mechanism, recover
@@ -25,6 +26,7 @@ from contactlcp.contact.sanity import result_warnings
 from contactlcp.errors import ModelError
 from contactlcp.lcp import LCPResult, Status, lemke
 from contactlcp.memory import PeakMemory
+from contactlcp.readonly import read_only
 from contactlcp.stages import (HistoryEvent, HistoryResult, Monitor, StageResult, as_stages)
 
 __all__ = ["solve_history", "LoadParts"]
@@ -51,6 +53,9 @@ class LoadParts:
             self.f[c], self.values[c] = f, v
             self.basic[c] = basic.with_loads(f, v)
         self.prep = prep
+        #: the read-only views the stages' results hold (:func:`~contactlcp.readonly.
+        #: read_only`), one per shared object across the history
+        self.views: dict = {}
 
     def q_zero(self) -> np.ndarray:
         return self.prep.lcp.q_fixed + load_term(self.basic_zero.R_F, self.prep.pairs)
@@ -172,6 +177,8 @@ def _state(evo: Evolution, parts: LoadParts, factors, status_text: str, steps: i
     residual = float(np.abs(np.minimum(zz, np.where(free, 0.0, w))).max(initial=0.0))
     basic = parts.loaded(factors)
     lcp_now = replace(lcp, q_load=q_now - lcp.q_fixed)
+    # the result holds read-only views: editing it cannot change the prepared model
+    lcp_now, basic, pairs = read_only((lcp_now, basic, pairs), parts.views)
     lres = LCPResult(z=zz, w=w, status=Status.SOLVED, message=status_text, steps=steps,
                      residual=residual, algorithm="history")
     out = ContactResult(status="solved", message=status_text, algorithm="history",
@@ -192,8 +199,8 @@ def _state(evo: Evolution, parts: LoadParts, factors, status_text: str, steps: i
     out.table, out.checks = table, checks
     out.solution = fem.Solution(u, reactions, basic.system)
     if not out.checks_pass:
-        bad = [f"{k} = {checks[k]:.2e} > {v:.0e}" for k, v in CHECK_LIMITS.items()
-               if checks.get(k, 0.0) > v]
+        bad = [f"{k} = {checks.get(k, float('nan')):.2e} > {CHECK_LIMITS[k]:.0e}"
+               for k in failing_checks(checks)]
         out.status = "failed"
         out.message = (f"{status_text} But the state fails its checks ({', '.join(bad)}): "
                        "numerical trouble, not a solution.")
@@ -326,8 +333,8 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
                     res.status = "failed"
                     res.message = res.result.message
                 elif res.status == "mechanism":
-                    bad = [f"{k} = {res.result.checks[k]:.1e}" for k, v in CHECK_LIMITS.items()
-                           if res.result.checks.get(k, 0.0) > v]
+                    bad = [f"{k} = {res.result.checks.get(k, float('nan')):.1e}"
+                           for k in failing_checks(res.result.checks)]
                     res.message += (f" The state at that load fails its checks ({', '.join(bad)}):"
                                     " near a mechanism the state is ill-conditioned, so its "
                                     "forces are approximate (the load factor comes from the path, not from this state).")

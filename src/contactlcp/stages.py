@@ -17,8 +17,9 @@ requires.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from typing import Mapping, Sequence
+import numbers
+from dataclasses import dataclass, field, replace
+from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -29,6 +30,14 @@ __all__ = ["Stage", "Monitor", "HistoryEvent", "StageResult", "HistoryResult", "
 
 #: the ends an open-ended stage can have
 UNTIL = ("mechanism",)
+#: the largest parameter of an open-ended stage unless it gives its own
+MAX_PARAMETER = 1e6
+
+
+def _is_number(value) -> bool:
+    """A finite real number: a Python or numpy int or float, not a bool."""
+    return (isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+            and math.isfinite(value))
 
 
 @dataclass(frozen=True)
@@ -48,7 +57,7 @@ class Stage:
     until: str | None = None
     #: the largest parameter an open-ended stage goes to before it stops without a
     #: mechanism (its cases then carry start + max_parameter × rate)
-    max_parameter: float = 1e6
+    max_parameter: float = MAX_PARAMETER
 
     @property
     def open_ended(self) -> bool:
@@ -59,12 +68,15 @@ class Stage:
         not fit the model's load cases ``cases``."""
         known = sorted(cases)
         for key, table in (("factors", self.factors), ("grow", self.grow)):
+            if not isinstance(table, Mapping):
+                raise ModelError(f"{where}: {key} must be a mapping {{case: number}}, e.g. "
+                                 f"{{\"push\": 1.0}}; got {table!r:.60}")
             for name, value in table.items():
                 if name not in cases:
                     raise ModelError(f"{where}: {key}: no load case {name!r}; the model's "
                                      f"cases are {known or 'none'} (a load or support takes "
                                      "a case with case = \"<name>\")")
-                if not (isinstance(value, (int, float)) and math.isfinite(value)):
+                if not _is_number(value):
                     raise ModelError(f"{where}: {key}.{name} must be a finite number, got "
                                      f"{value!r}")
         if self.until is None:
@@ -74,6 +86,10 @@ class Stage:
             if not self.factors:
                 raise ModelError(f"{where}: the stage changes nothing; give the factors at "
                                  "its end, e.g. factors = {push = 1.0}")
+            if self.max_parameter != MAX_PARAMETER:
+                raise ModelError(f"{where}: max_parameter is for an open-ended stage (until = "
+                                 "\"mechanism\"); a closed stage ends where its cases reach "
+                                 "the values in factors: leave max_parameter out")
             return
         if self.until not in UNTIL:
             raise ModelError(f"{where}: until = {self.until!r}: expected one of {list(UNTIL)}")
@@ -83,8 +99,10 @@ class Stage:
         if not self.grow or not any(v != 0 for v in self.grow.values()):
             raise ModelError(f"{where}: an open-ended stage needs a growing case, e.g. "
                              "grow = {push = 1.0}")
-        if not (math.isfinite(self.max_parameter) and self.max_parameter > 0):
-            raise ModelError(f"{where}: max_parameter must be a positive finite number, got "
+        if not (_is_number(self.max_parameter) and self.max_parameter > 0):
+            raise ModelError(f"{where}: max_parameter must be a positive finite number (the "
+                             "largest stage parameter before the stage stops without a "
+                             f"mechanism; default {MAX_PARAMETER:g}), got "
                              f"{self.max_parameter!r}")
 
     def factors_at(self, start: Mapping[str, float], t: float) -> dict[str, float]:
@@ -106,9 +124,14 @@ class Stage:
 
 def as_stages(stages, cases: Sequence[str]) -> list[Stage]:
     """Stages from :class:`Stage` objects or mappings with the same fields, checked
-    against the model's load cases."""
+    against the model's load cases; their numbers as Python floats (a numpy ``float32``
+    computes in its own precision)."""
     if isinstance(stages, (Stage, Mapping)):
         stages = [stages]
+    if isinstance(stages, (str, bytes)) or not isinstance(stages, Iterable):
+        raise ModelError(f"stages: expected a list of Stage objects (or of mappings with "
+                         f"their fields: name, factors, grow, until, max_parameter), got "
+                         f"{stages!r:.60}")
     out = []
     for i, s in enumerate(stages):
         if isinstance(s, Mapping):
@@ -120,7 +143,9 @@ def as_stages(stages, cases: Sequence[str]) -> list[Stage]:
         elif not isinstance(s, Stage):
             raise ModelError(f"stages[{i}]: expected a Stage or a mapping, got {s!r:.60}")
         s.check(cases, f"stages[{i}]" + (f" ({s.name!r})" if s.name else ""))
-        out.append(s)
+        out.append(replace(s, factors={k: float(v) for k, v in s.factors.items()},
+                           grow={k: float(v) for k, v in s.grow.items()},
+                           max_parameter=float(s.max_parameter)))
     if not out:
         raise ModelError("stages: empty; give at least one stage")
     for s in out[:-1]:

@@ -95,6 +95,9 @@ class FloatingModes:
         mask[self.pinned] = False
         #: positions (in the free DOFs) of the deformation unknowns
         self.kept = np.flatnonzero(mask)
+        # shared by every copy of the basic system and every result solved on it
+        for a in (self.T.data, self.T.indices, self.T.indptr, self.pinned, self.kept):
+            a.flags.writeable = False
 
 
 def _pin(dense: np.ndarray, avoid: np.ndarray) -> np.ndarray:

@@ -116,7 +116,9 @@ class BasicSystem:
     def _links_in_modes(self) -> np.ndarray:
         """``V = B T`` (links × floating modes), dense."""
         if self._lazy.get("V") is None:
-            self._lazy["V"] = (self.B[:, self.system.free] @ self.modes.T).toarray()
+            V = (self.B[:, self.system.free] @ self.modes.T).toarray()
+            V.flags.writeable = False      # one array for every copy and result
+            self._lazy["V"] = V
         return self._lazy["V"]
 
     def _from_links(self, w: np.ndarray, load: bool, alpha: np.ndarray | None = None):

@@ -37,8 +37,9 @@ def combination(model, case=None) -> dict[str, float]:
     for name, factor in case.items():
         if name not in model.load_cases:
             raise ModelError(f"no load case {name!r}; cases: {sorted(model.load_cases)}")
-        try:
-            out[str(name)] = float(factor)
+        try:        # a bool is no factor: float(True) would read a mistake as 1
+            out[str(name)] = (float("nan") if isinstance(factor, (bool, np.bool_))
+                              else float(factor))
         except (TypeError, ValueError):
             out[str(name)] = float("nan")
         if not np.isfinite(out[str(name)]):

@@ -69,8 +69,8 @@ def cmd_study(args: argparse.Namespace) -> int:
     build(doc, args.model)                      # the model itself is valid, before any case
     table = study_table(doc, args.model)
     if args.vary:
-        from contactlcp.study.spec import parse_vary
-        vary = dict(parse_vary(v) for v in args.vary)
+        from contactlcp.study.spec import parse_vary_options
+        vary = parse_vary_options(args.vary)
         zipped, where = args.zip, "--vary"
     elif table is not None:
         vary, zipped = table

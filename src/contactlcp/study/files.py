@@ -104,9 +104,7 @@ def summary(result: StudyResult, **extra) -> dict:
     for key in numeric_outputs(result):
         v = _values(result, key)
         if v.size:
-            stats[header(key, result)] = {"cases": int(v.size), "min": float(v.min()),
-                                          "mean": float(v.mean()), "max": float(v.max()),
-                                          "std": float(v.std())}
+            stats[header(key, result)] = _stats(v)
     out = {
         "source": result.source, "title": result.title,
         "units": units_of(result.units)["system"],
@@ -136,6 +134,18 @@ def summary(result: StudyResult, **extra) -> dict:
     out["errors"] = [{"error": e, "cases": c} for e, c in errors.items()]
     out.update(extra)
     return out
+
+
+def _stats(v: np.ndarray) -> dict:
+    """``cases``, ``min``, ``mean``, ``max``, ``std`` of finite values ``v``, finite too:
+    the mean and the spread are taken on ``v`` divided by a power of two near ``max|v|``
+    (exact), so values near the floating-point limit (a load factor of 1e300) do not
+    overflow in their sum or their squares."""
+    big = float(np.abs(v).max())
+    scale = math.ldexp(1.0, math.frexp(big)[1] - 1) if big > 0 else 1.0
+    u = v / scale
+    return {"cases": int(v.size), "min": float(v.min()), "mean": float(u.mean()) * scale,
+            "max": float(v.max()), "std": float(u.std()) * scale}
 
 
 def _min(values):

@@ -9,10 +9,16 @@ then ``peak sigma_n`` and ``peak tau`` (the value of largest magnitude, signed a
 ``contact.csv``; :func:`~contactlcp.io.results.extremes`), ``max |u|``
 (:func:`~contactlcp.contact.sanity.largest_displacement`) and ``checks`` (the verdict).
 A case without a solved state (a mechanism, a failure, an error) has its status and
-message, and no numbers.
+message, and no numbers. A number that is not finite (a value of the case beyond the
+floating-point range, e.g. ``max |u|`` of a modulus of 1e-303) is no output: it is left
+out and the case is ``"failed"``, its message naming the output.
 """
 
 from __future__ import annotations
+
+import math
+
+import numpy as np
 
 from contactlcp.contact.resultants import interface_resultants
 from contactlcp.contact.sanity import largest_displacement
@@ -55,4 +61,15 @@ def case_outputs(result, open_ended: bool = False) -> dict:
         row["max |u|"] = None if big is None else big["value"]
         row["checks"] = final.checks_verdict()
     row["message"] = result.message
+    bad = [k for k, v in row.items()
+           if isinstance(v, (float, np.floating)) and not math.isfinite(v)]
+    if bad:
+        what = ", ".join(f"{k} = {row[k]}" for k in bad)
+        for k in bad:
+            row[k] = None
+        row["message"] = (f"non-finite output{'s' * (len(bad) > 1)}: {what} (beyond the "
+                          "floating-point range: a value of this case is too large or too "
+                          f"small for the model's units); the solve ended {result.status!r}: "
+                          f"{result.message}")
+        row["status"] = "failed"
     return row

@@ -223,7 +223,7 @@ def _shared_prepare(base: PreparedModel, mf: ModelFile) -> PreparedModel | None:
     return replace(base, model=model, interfaces=list(cm.interfaces), system=system,
                    pairs=pairs, basic=basic, lcp=contact_lcp(basic.R, basic.R_F, pairs),
                    notes=notes, warnings=list(pairs.warnings) + model_warnings(system),
-                   all_pairs=all_pairs)
+                   all_pairs=all_pairs, case=cm.case, stages=cm.stages, monitor=cm.monitor)
 
 
 def _friction_only(case: Case, mf: ModelFile) -> dict[int, float] | None:

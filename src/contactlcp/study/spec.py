@@ -40,8 +40,8 @@ from contactlcp.errors import ModelError
 from contactlcp.io.fields import FileError, Table, describe, is_finite, quote
 from contactlcp.study.paths import Target, resolve
 
-__all__ = ["Parameter", "Study", "parse_values", "parse_vary", "study_table", "make_study",
-           "DISTRIBUTIONS", "MAX_CASES"]
+__all__ = ["Parameter", "Study", "parse_values", "parse_vary", "parse_vary_options",
+           "study_table", "make_study", "DISTRIBUTIONS", "MAX_CASES"]
 
 #: the random distributions of a sampled parameter and their two numbers
 DISTRIBUTIONS = {"normal": "[mean, standard deviation]", "uniform": "[low, high]"}
@@ -198,6 +198,21 @@ def parse_vary(option: str) -> tuple[str, str]:
         raise ModelError(f"--vary {quote(option)}: expected PATH=VALUES, e.g. "
                          "interfaces.joint.friction=0.2:0.6:9")
     return path.strip(), values.strip()
+
+
+def parse_vary_options(options) -> dict[str, str]:
+    """``{path: values text}`` of the repeated ``--vary`` options. A path given twice is
+    an error naming it (a dict would keep the last one and drop the others silently);
+    two spellings of one parameter are found by :func:`make_study`."""
+    out: dict[str, str] = {}
+    for option in options:
+        path, values = parse_vary(option)
+        if path in out:
+            raise ModelError(f"--vary {path}: given twice ({quote(path + '=' + out[path])} and "
+                             f"{quote(option.strip())}); give all its values in one --vary, "
+                             f"a list v1,v2,… or a range a:b:n")
+        out[path] = values
+    return out
 
 
 def study_table(doc: dict, file: str) -> tuple[dict, bool] | None:
