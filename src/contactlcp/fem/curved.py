@@ -626,7 +626,15 @@ def ring_sector(centre, r_inner: float, r_outer: float, angle_from: float = 0.0,
     if full:
         t1 = t0 + 2 * math.pi
     h = ro * (t1 - t0) / n
-    _node_limit(f"{what}: n={n}", (n + 1) * ((n_wall or (ro - ri) / h) + 1))
+    across = n_wall or (ro - ri) / h             # square elements through the wall
+    if n_wall is not None and n_wall > n:
+        cause = f"{what}: n_wall={n_wall}"
+    elif n_wall is None and across > n:
+        cause = (f"{what}: n={n} with a wall {ro - ri:g} thick (about {across:,.0f} square "
+                 f"elements through it at the arc's spacing {h:.3g}; give n_wall)")
+    else:
+        cause = f"{what}: n={n}"
+    _node_limit(cause, (n + 1) * (across + 1))
     if refine is None or refine.point is None:
         rp, tp = ro, 0.5 * (t0 + t1)
     else:
@@ -653,7 +661,16 @@ def ring_sector(centre, r_inner: float, r_outer: float, angle_from: float = 0.0,
     nr = _ruled_count(field, Bp, Bo)
     if n_wall is not None and (refine is None or n_wall > nr):
         nr = n_wall
-    _node_limit(f"{what}: n={n}", len(angles) * (nr + 1))
+    if refine is not None and len(angles) > max(n + 1, nr + 1):
+        cause = (f"{what}: refine (size={refine.size:g}, growth={refine.growth:g}) with "
+                 f"{len(angles):,} nodes along the arc")
+    elif nr + 1 > len(angles):
+        cause = (f"{what}: n_wall={n_wall}" if n_wall is not None and nr == n_wall else
+                 f"{what}: refine (size={refine.size:g}) with {nr + 1:,} nodes through the "
+                 "wall" if refine is not None else f"{what}: n={n}")
+    else:
+        cause = f"{what}: n={n}"
+    _node_limit(cause, len(angles) * (nr + 1))
     block = _ruled(field, Bp, Bo, nr)
     mesh = _assemble([block], ro, element, f"{what}: n={n}")
     d = mesh.nodes - c

@@ -1,0 +1,35 @@
+"""The ring sector's node limit names the parameter that caused it (issue 27): before,
+every case said "ring_sector: n=40 would make about …" although n was small and the
+grading or the wall made the nodes."""
+
+import pytest
+
+from contactlcp import fem
+from contactlcp.errors import ModelError
+from contactlcp.fem.curved import Refine
+
+RING = dict(centre=(0.0, 0.0), r_inner=0.9, r_outer=1.0, angle_from=0.0, angle_to=90.0)
+
+
+@pytest.mark.parametrize("given,said", [
+    (dict(n=40, n_wall=10 ** 6), "ring_sector: n_wall=1000000 would make about 41,000,041"),
+    (dict(n=4000, r_inner=1e-3, angle_to=10.0),
+     "ring_sector: n=4000 with a wall 0.999 thick (about 22,895 square elements through it"),
+    (dict(n=2_000_000), "ring_sector: n=2000000 would make about"),
+])
+def test_the_limit_names_its_cause(given, said):
+    with pytest.raises(ModelError) as err:
+        fem.ring_sector(**{**RING, **given})
+    assert said in str(err.value)
+    assert "a generated mesh has at most 10,000,000 nodes" in str(err.value)
+
+
+def test_a_grading_that_makes_the_nodes_is_named(monkeypatch):
+    """At the real limit (10 M nodes) such a grading takes a minute to count: the limit is
+    lowered here, the rule is the same."""
+    from contactlcp.fem import curved
+    monkeypatch.setattr(curved, "MAX_NODES", 2000)
+    with pytest.raises(ModelError) as err:
+        fem.ring_sector(**RING, n=40, refine=Refine(size=1e-4, growth=1.02))
+    assert ("ring_sector: refine (size=0.0001, growth=1.02) with 513 nodes along the arc "
+            "would make about 79,515 nodes") in str(err.value)
