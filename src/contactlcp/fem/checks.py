@@ -4,12 +4,126 @@ the body, element or node and saying what to do."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from contactlcp.errors import ModelError
 
-__all__ = ["check_body_data", "check_geometry"]
+__all__ = ["check_body_data", "check_geometry", "LoadLimits", "load_limits"]
+
+#: how far below the largest double the squared sums of the solve stay. A load is bad
+#: input when a number the solve forms from it would overflow: its squares summed over
+#: the DOFs (the norms of the checks, ``|F|²`` of a reaction, a von Mises stress), the
+#: displacement it causes (load × compliance, squared alike) and the stress it puts on
+#: the shortest element edge. Each such magnitude ``s`` must satisfy
+#: ``n s² ≤ 1.8e308 / MARGIN²``, with ``n`` the number of DOFs; the margin covers what
+#: the scales leave out (a lever arm, the geometry of a slender body, a pivot's
+#: products). These scales come from the data, so a model in any consistent units (N
+#: or mN, m or mm) gets its own bound: about 1e147 N for a few dozen DOFs, far beyond
+#: any load that is meant, and far below one that overflows (1e165 N squared is 1e330).
+MARGIN = 1e6
+
+
+@dataclass(frozen=True)
+class LoadLimits:
+    """The largest nodal force (``force``) and prescribed displacement
+    (``displacement``) a model can be solved for without overflow, each with the reason
+    that bounds it in words (:func:`load_limits`)."""
+
+    force: float
+    displacement: float
+    why_force: str
+    why_displacement: str
+
+    def check_force(self, value: float, where: str, what: str, fix: str = "") -> None:
+        """A :class:`ModelError` when the nodal force ``value`` of ``what`` (e.g.
+        ``fx = 1e+165``) exceeds :attr:`force`; ``where`` names the load, ``fix`` says
+        what to do (by default: check the load and its units)."""
+        if not abs(value) <= self.force:
+            raise ModelError(
+                f"{where}: {what}: its nodal forces reach {abs(value):.3g}, more than the "
+                f"largest this model can be solved for, {self.force:.3g} ({self.why_force}); "
+                + (fix or "check the load and its units (forces in N with E in Pa and "
+                   "lengths in m, say), or give the whole model in larger units (kN and "
+                   "kPa, MN and MPa)"))
+
+    def check_displacement(self, value: float, where: str, what: str, fix: str = "") -> None:
+        """As :meth:`check_force`, for a prescribed displacement."""
+        if not abs(value) <= self.displacement:
+            raise ModelError(
+                f"{where}: {what}: it prescribes displacements up to {abs(value):.3g}, more "
+                f"than the largest this model can be solved for, {self.displacement:.3g} "
+                f"({self.why_displacement}); " + (fix or "check the value and its units"))
+
+
+def _shortest_side(body) -> float:
+    """The shortest distance between consecutive nodes of an element of ``body`` (an
+    element's side, or half of one for a midside node): the scale of its element size."""
+    X = body.mesh.nodes[body.mesh.elements]
+    if X.shape[1] < 2:
+        return 0.0
+    d = np.hypot(*(np.roll(X, -1, axis=1) - X).transpose(2, 0, 1))
+    d = d[d > 0]
+    return float(d.min()) if d.size else 0.0
+
+
+def load_limits(model, dofmap) -> LoadLimits:
+    """The bounds of :data:`MARGIN` for ``model`` (numbered by ``dofmap``): the largest
+    nodal force ``F`` with ``F``, the displacement ``F / k`` of the most compliant body
+    (``k`` its stiffness scale: ``E t`` of a continuum, ``E A / L`` of a bar, ``E I /
+    L³`` of a beam, ``L`` its size), the stress ``F / (t h)`` on the shortest element
+    side ``h`` of a continuum and the moment ``F |x|`` about the origin each at most
+    ``s = sqrt(1.8e308 / n) / MARGIN``; and the largest prescribed displacement ``u``
+    with ``u`` and the force ``k u`` of the stiffest element (``E t``, ``E A / h``) within
+    those."""
+    n = max(int(dofmap.n_dofs), 1)
+    s = math.sqrt(np.finfo(float).max / n) / MARGIN
+    force = [(s, f"its squares summed over the model's {n} DOFs must stay finite in "
+                 f"double precision with a margin of {MARGIN:.0e}")]
+    stiff = []
+    coords = dofmap.coords
+    lever = float(np.abs(coords).max(initial=0.0)) if len(coords) else 0.0
+    if lever > 1.0:
+        force.append((s / lever, f"its moment about the origin, at up to {lever:.3g} from "
+                                 "it, must stay within that too"))
+    for b in model.bodies:
+        E = float(b.material.E)
+        size = float(np.ptp(b.mesh.nodes, axis=0).max()) if b.mesh.n_nodes > 1 else 0.0
+        h = _shortest_side(b)
+        if b.is_continuum:
+            k = E * b.thickness
+            force.append((s * k, f"the displacement it gives body {b.name!r}, about "
+                                 f"F / (E t) = F / {k:.3g}, must stay within that too"))
+            if h > 0:
+                a = b.thickness * h
+                force.append((s * a, f"the stress it gives body {b.name!r} over its "
+                                     f"shortest element side, F / (t h) = F / {a:.3g}, "
+                                     "must stay within that too"))
+            stiff.append((k, b.name, "E t"))
+        else:
+            if size <= 0:
+                continue
+            k, how = E * b.area / size, "E A / L"
+            if b.inertia is not None and b.kind.inertia:
+                kb = E * b.inertia / size ** 3
+                if kb < k:
+                    k, how = kb, "E I / L³"
+            force.append((s * k, f"the displacement it gives body {b.name!r}, about "
+                                 f"F / ({how}) = F / {k:.3g} (L = {size:.3g}), must stay "
+                                 "within that too"))
+            if h > 0:
+                stiff.append((E * b.area / h, b.name, "E A / h"))
+    f_max, why_f = min(force, key=lambda p: p[0])
+    disp = [(s, f"its squares summed over the model's {n} DOFs must stay finite in double "
+                f"precision with a margin of {MARGIN:.0e}")]
+    if stiff:
+        k, name, how = max(stiff)
+        disp.append((f_max / k, f"the force it takes to impose on body {name!r}, about "
+                                f"{how} × u = {k:.3g} u, must stay below the largest "
+                                f"force, {f_max:.3g}"))
+    u_max, why_u = min(disp, key=lambda p: p[0])
+    return LoadLimits(f_max, u_max, why_f, why_u)
 
 
 def _is_number(value) -> bool:

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from contactlcp.errors import ModelError
+from contactlcp.fem.checks import load_limits
 from contactlcp.fem.elements import beam
 from contactlcp.fem.dofs import element_dofs
 from contactlcp.fem.model import BeamLoad, EdgeLoad, Gravity, NodalLoad
@@ -259,12 +260,28 @@ def load_vector(model, dofmap, case=None) -> np.ndarray:
                              f"does not exist; bodies: {sorted(names)}")
         return names[load.body]
 
+    limits = load_limits(model, dofmap)
+    factors = combination(model, case)
+    case_of = {id(load): name for name in factors for load in model.load_cases[name]}
+
+    def check(load, factor, forces, what, where):
+        """A load whose nodal forces ``forces`` (at factor 1) the solve cannot hold is
+        bad input (:func:`~contactlcp.fem.checks.load_limits`)."""
+        big = float(np.abs(forces).max(initial=0.0)) * abs(factor)
+        if factor != 1.0:
+            what += f" × the factor {factor:g} of load case {case_of.get(id(load))!r}"
+        limits.check_force(big, where, what)
+
     for load, factor in _loads(model, case):
         if isinstance(load, NodalLoad):
             b = body_of(load)
             local = b.node_ids(load.nodes)
             d = dofmap.dofs(b.name, local, "uvt")
             fx, fy, mz = _nodal_values(load, b, len(local))
+            for v, what in ((fx, "fx"), (fy, "fy"), (mz, "m")):
+                if v.size:
+                    check(load, factor, v, f"{what} = {float(np.abs(v).max()):.3g}",
+                          f"nodal load on body {b.name!r}")
             np.add.at(f, d[:, 0], factor * fx)
             np.add.at(f, d[:, 1], factor * fy)
             if np.any(mz != 0.0):
@@ -283,6 +300,8 @@ def load_vector(model, dofmap, case=None) -> np.ndarray:
                 raise ModelError(f"{where}: edge loads act on continua; use BeamLoad for "
                                  "beams and bars")
             nodes, F = _edge_forces(b, load, where)
+            given = [k for k in ("pressure", "shear") if not _is_zero(getattr(load, k))]
+            check(load, factor, F, " and ".join(given or ["pressure"]), where)
             d = dofmap.dofs(b.name, nodes, "uv")
             np.add.at(f, d[:, 0], factor * F[:, 0])
             np.add.at(f, d[:, 1], factor * F[:, 1])
@@ -297,6 +316,8 @@ def load_vector(model, dofmap, case=None) -> np.ndarray:
                                      f"exist; bodies: {sorted(names)}")
                 if b.is_continuum and b.material.density:
                     fe = b.kind.body_force(b, b.material.density * g)
+                    check(load, factor, fe, f"g = ({g[0]:g}, {g[1]:g}) on the density "
+                          f"{b.material.density:g} of body {b.name!r}", "gravity")
                     _scatter(f, element_dofs(b, dofmap), factor * fe)
         elif isinstance(load, BeamLoad):
             b = body_of(load)
@@ -313,12 +334,19 @@ def load_vector(model, dofmap, case=None) -> np.ndarray:
         if not np.any(fm):
             continue
         fm = b.kind.to_global(b.mesh.nodes[b.mesh.elements], fm)
+        limits.check_force(float(np.abs(fm).max()), f"the loads on body {b.name!r}",
+                           "the distributed load (qx, qy) with the self-weight")
         _scatter(f, element_dofs(b, dofmap), fm)
     bad = np.flatnonzero(~np.isfinite(f))           # a safety net: inputs are checked above
     if bad.size:
         raise ModelError(f"the load on {dofmap.describe_dof(int(bad[0]))} is not finite; "
                          "check the loads on that node")
     return f
+
+
+def _is_zero(value) -> bool:
+    """An intensity given as the number 0 (not a function, not per edge)."""
+    return isinstance(value, (int, float)) and value == 0
 
 
 def _scatter(f: np.ndarray, edofs: np.ndarray, fe: np.ndarray) -> None:
