@@ -43,7 +43,7 @@ import os
 import sys
 import threading
 
-__all__ = ["PeakMemory", "rss_mb"]
+__all__ = ["PeakMemory", "rss_mb", "machine_bytes"]
 
 _STATM = "/proc/self/statm"
 _PAGE = os.sysconf("SC_PAGE_SIZE") if hasattr(os, "sysconf") else 4096
@@ -84,6 +84,42 @@ def rss_mb() -> float:
     finally:
         if fd is not None:
             os.close(fd)
+
+
+_MEMINFO = "/proc/meminfo"
+#: cgroup limits of the process's memory (v2, then v1): a container's share of the machine
+_CGROUP_LIMITS = ("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes")
+
+
+def machine_bytes() -> tuple[int | None, int | None]:
+    """``(total, available)``: the memory this process can have [bytes] (the machine's
+    physical memory, or a container's limit when that is smaller) and how much of it is
+    available now (``MemAvailable``); None where it cannot be read."""
+    total = available = None
+    try:
+        with open(_MEMINFO) as fh:
+            info = {k: int(v.split()[0]) * 1024 for k, v in
+                    (line.split(":", 1) for line in fh if ":" in line)
+                    if v.split() and v.split()[0].isdigit()}
+        total, available = info.get("MemTotal"), info.get("MemAvailable")
+    except OSError:
+        pass
+    if total is None and hasattr(os, "sysconf"):
+        try:
+            total = os.sysconf("SC_PHYS_PAGES") * _PAGE
+        except (ValueError, OSError):
+            total = None
+    for path in _CGROUP_LIMITS:
+        try:
+            with open(path) as fh:
+                text = fh.read().strip()
+        except OSError:
+            continue
+        if text.isdigit() and total is not None and int(text) < total:
+            total = int(text)
+            available = min(available, total) if available is not None else None
+        break
+    return total, available
 
 
 # the shared sampler: the running blocks, and the thread that reads for them

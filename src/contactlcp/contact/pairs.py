@@ -22,6 +22,7 @@ from scipy.spatial import cKDTree
 
 from contactlcp.contact.interface import (COULOMB, FRICTIONLESS, ROUGH, ROUGH_FRICTION,
                                           TRESCA, Interface, check_interface)
+from contactlcp.contact.budget import check_fits, dense_bytes, mortar_bytes
 from contactlcp.contact.mortar import mortar_weights, segment_projection
 from contactlcp.fem.loads import oriented_edges
 from contactlcp.contact.sanity import side_warnings
@@ -294,6 +295,7 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
             one_each = matched.all() and np.unique(jb).size == jb.size
             method = "node-to-node" if one_each and not quadratic else "mortar"
         if method != "node-to-node":
+            _check_weighted_size(iface, method, A, xa, B, xb)
             w = _weighted_side(iface, method, A, la, xa, B, lb, xb, eb, nb_dir[cand[:, 0]],
                                user_n, size)
             n, g_w, weighted, trib_w, used_b = w
@@ -455,6 +457,34 @@ def _no_sliver(iface: Interface, side: str, body, local, X, edges) -> None:
         f"{yj:.6g}), {L[k] / top:.1e} of its longest ({top:.3g}){more}: a sliver element "
         "at the contact surface, whose contact stress would have no meaning; merge the two "
         "nodes or remesh that part of the surface")
+
+
+def side_words(x: np.ndarray) -> str:
+    """``100,001 nodes spaced about 1e-05 over 1``: the mesh of a side's nodes ``x``."""
+    p = len(x)
+    extent = float(np.ptp(x, axis=0).max()) if p > 1 else 0.0
+    spacing = f" spaced about {extent / (p - 1):.3g} over {extent:.3g}" if p > 1 else ""
+    return f"{p:,} node{'s' * (p != 1)}{spacing}"
+
+
+def _check_weighted_size(iface: Interface, method: str, A, xa, B, xb) -> None:
+    """Before the mortar weights of an interface (a dense side A × side B matrix) are
+    computed: they and the dense matrices of its pairs (one per side A node) must fit
+    in the machine's memory (:mod:`contactlcp.contact.budget`), else a ModelError that
+    names the interface, its sides' meshes and the memory."""
+    p, q = len(xa), len(xb)
+    tangential = iface.kind != FRICTIONLESS
+    need = dense_bytes(p, p if tangential else 0)
+    # (the names first: a message with quotes far apart is cut by the file layer)
+    what = (f"interface {iface.name!r} (side A on body {A.name!r}, side B on body "
+            f"{B.name!r}): its {p:,} pairs (one per node of side A)")
+    if method == "mortar":
+        need = max(need, mortar_bytes(p, q))
+        what += f" and their mortar weights (a {p:,} × {q:,} matrix)"
+    check_fits(need, what, f"The mesh along the interface bounds them: side A has "
+               f"{side_words(xa)}, side B {side_words(xb)}. Mesh the interface more "
+               f"coarsely (fewer nodes on side A), or give side A only the part that can "
+               "touch.", tangential)
 
 
 def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_near, user_n,

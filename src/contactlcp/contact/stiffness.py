@@ -27,7 +27,8 @@ import scipy.linalg as la
 import scipy.sparse as sp
 from threadpoolctl import threadpool_limits
 
-from contactlcp.contact.pairs import Pairs
+from contactlcp.contact.budget import check_fits, dense_bytes
+from contactlcp.contact.pairs import Pairs, side_words
 from contactlcp.contact.saddle import FloatingModes, SaddleSolver, prescribed_rigid_motion
 from contactlcp.contact.schur import (SchurSpace, all_finite, has_pardiso, link_coordinates,
                                       schur_engine, schur_R)
@@ -414,7 +415,10 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
     "pardiso" or "superlu" compute ``R`` as the Schur complement of one partial
     factorization (:mod:`contactlcp.contact.schur`), "solves" from solves of the saddle
     system with unit dislocations. Where the Schur complement does not apply the solves
-    are used; ``BasicSystem.route`` says which route was taken."""
+    are used; ``BasicSystem.route`` says which route was taken. Pairs whose dense
+    matrices would not fit in the machine's memory are a ModelError, raised before the
+    factorization (:mod:`contactlcp.contact.budget`)."""
+    _check_size(pairs)
     dofmap = system.dofs
     B = link_operator(pairs, dofmap)
     free, fixed = system.free, system.fixed
@@ -465,6 +469,20 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
         raise ModelError(_saddle_failure(system, pairs, B))
     return BasicSystem(system, pairs, B, R, R_F, modes, {"solver": solver}, rhs_u,
                        d_fixed, shift, values, how, None if schur is None else schur.space)
+
+
+def _check_size(pairs: Pairs) -> None:
+    """The dense matrices of all pairs (``R``, the LCP's) must fit in memory."""
+    m, mt = pairs.m, pairs.tangential.size
+    count = np.bincount(pairs.interface, minlength=len(pairs.names))
+    each = ", ".join(f"{name!r}: {int(k):,}" for name, k in zip(pairs.names, count))
+    big = int(np.argmax(count)) if count.size else 0
+    side = pairs.coords[pairs.interface == big]
+    check_fits(dense_bytes(m, mt), f"the {m:,} contact pairs ({each})",
+               f"The meshes along the interfaces bound them: side A of interface "
+               f"{pairs.names[big]!r} has {side_words(side)}. Mesh the interfaces more "
+               "coarsely (fewer nodes on side A), or give side A only the part that can "
+               "touch.", tangential=mt > 0)
 
 
 def _saddle(system, pairs, B, Kff, modes) -> SaddleSolver:
