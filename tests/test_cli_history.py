@@ -186,3 +186,140 @@ def test_footing_prints_the_collapse_factor_and_its_mechanism(tmp_path, capsys):
     disp = np.loadtxt(out / "history.csv", delimiter=",", skiprows=1,
                       usecols=[5])                     # stage, t, three factors, u
     assert disp[-1] == pytest.approx(summary["stages"][2]["displacement"], rel=1e-12)
+
+
+# ---- issue 27: exit codes and verdicts that tell the truth -----------------------------
+
+def test_a_history_at_its_step_limit_exits_3_with_the_stage_and_its_last_factor(tmp_path,
+                                                                                capsys):
+    # --max-steps 5: the pull stops after 5 steps of its own, at the 5th node from the end
+    # starting to slip, t = 4.5 f q h / F = 0.35775 (it printed max_steps and exited 0)
+    p = BAR
+    t = 4.5 * p["f"] * p["q"] * (p["L"] / 16) / p["F"]
+    assert f"{t:.6g}" == "0.35775"
+    assert main(["solve", str(bar_file(tmp_path)), "--max-steps", "5"]) == 3
+    captured = capsys.readouterr()
+    pull = stage_block(captured.out, "stage 2 ('pull')")
+    assert pull.startswith("stage 2 ('pull'): max_steps, 5 events in 5 steps")
+    assert ("  stage 2 ('pull'): stopped at its step limit at t = 0.35775 (pressure = 1, "
+            "pull = 0.35775): the step limit of 5 steps per stage (max_steps) is reached; "
+            "raise max_steps" in pull)
+    assert "load history: max_steps after 2 stages" in captured.out
+    assert "load history 'max_steps' (exit code 3)" in captured.err
+    # the press took 1 step: the limit is the stage's own, not the history's
+    assert stage_block(captured.out, "stage 1 ('press')").startswith(
+        "stage 1 ('press'): solved, 0 events in 1 step")
+
+
+def test_a_history_whose_state_is_not_finite_exits_3_with_the_reason(tmp_path, capsys,
+                                                                    monkeypatch):
+    # an open-ended pull whose rates hold a NaN ran to its max_parameter: "solved",
+    # exit 0
+    from contactlcp.contact.evolution import Evolution
+    rate_of = Evolution.rate_of
+
+    def with_nan(self, rates):
+        dq = rate_of(self, rates)
+        if rates.get("pull"):
+            dq[3] = np.nan
+        return dq
+    monkeypatch.setattr(Evolution, "rate_of", with_nan)
+    text = BAR_TOML.format(pull=1.0).split("[[stages]]")
+    path = tmp_path / "bar_open.toml"
+    path.write_text(text[0] + "[[stages]]" + text[1] + '[[stages]]\nname = "pull"\n'
+                    'grow = { pull = 1.0 }\nuntil = "mechanism"\nmax_parameter = 5.0\n'
+                    "[history]" + text[3].split("[history]")[1])
+    assert main(["solve", str(path)]) == 3
+    captured = capsys.readouterr()
+    assert "load history: failed after 2 stages" in captured.out
+    assert ("stage 2 ('pull'): stopped at t = 0 (pressure = 1, pull = 0): the constant term "
+            "of the LCP is not finite at t = 0 (1 of its 48 entries NaN or infinite)."
+            in captured.out)
+    assert "fails its checks ()" not in captured.out
+    assert "load history 'failed' (exit code 3)" in captured.err
+
+
+FLOATING_TOML = """
+[materials.m]
+E = 1e9
+nu = 0.2
+[[bodies]]
+name = "base"
+material = "m"
+element = "q4"
+plane = "strain"
+mesh = { rectangle = { x = [0.0, 1.0], y = [-1.0, 0.0], n = [4, 2] } }
+[[bodies]]
+name = "block"
+material = "m"
+element = "q4"
+plane = "strain"
+mesh = { rectangle = { x = [0.0, 1.0], y = [0.0, 1.0], n = [4, 2] } }
+[[supports]]
+body = "base"
+nodes = "bottom"
+dofs = "uv"
+[[loads]]
+case = "press"
+type = "edge"
+body = "block"
+edges = "top"
+pressure = 1e5
+[[interfaces]]
+name = "j"
+a = { body = "block", nodes = "bottom" }
+b = { body = "base", nodes = "top" }
+friction = 0.3
+gap = 1e-3
+[[stages]]
+factors = { press = 1.0 }
+"""
+
+
+def test_a_history_that_cannot_start_is_bad_input_with_its_reason(tmp_path, capsys):
+    # a block floating 1 mm above its base: it printed "failed after 0 stages", no
+    # reason, and exited 3
+    path = tmp_path / "floating.toml"
+    path.write_text(FLOATING_TOML)
+    out = tmp_path / "out"
+    assert main(["solve", str(path), "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {path}: stages: the load history cannot start: the "
+                          "unloaded state is not unique: a body held only by contact can "
+                          "move within its open gaps")
+    assert "Close the gap where it rests (g0 = 0) or support it" in err
+    assert not (out / "summary.json").exists()
+
+
+def test_loads_and_factors_too_large_to_solve_for_are_bad_input_before_solving(tmp_path,
+                                                                             capsys):
+    import math
+    import sys
+    # the bar: 34 DOFs, its end 260 m from the origin: sqrt(1.8e308 / 34) / 1e6 / 260
+    bound = f"{math.sqrt(sys.float_info.max / 34) / 1e6 / 260.0:.3g}"
+    assert bound == "8.84e+144"
+    # a force of 1e165 (its square overflows) solved to garbage, then an OverflowError
+    # in the reactions: exit 3 and no files
+    path = bar_file(tmp_path)
+    path.write_text(path.read_text().replace("fx = 243750.0", "fx = 1e165"))
+    out = tmp_path / "out"
+    assert main(["solve", str(path), "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {path}: loads[1]: nodal load on body 'bar': fx = 1e+165: "
+                          f"its nodal forces reach 1e+165, more than the largest this model "
+                          f"can be solved for, {bound} (")
+    assert "check the load and its units" in err and "Traceback" not in err
+    assert not out.exists()
+    # a stage factor of 1e300 on the 243750 N pull
+    assert main(["solve", str(bar_file(tmp_path, pull=1e300))]) == 1
+    err = capsys.readouterr().err
+    assert (f"stages[1] ('pull'): factors.pull = 1e+300 (load case 'pull', its largest force "
+            f"2.44e+05 at factor 1): its nodal forces reach 2.44e+305, more than the largest "
+            f"this model can be solved for, {bound}" in err)
+    # the same load in µN (and E in µPa) is the same model: solved, as in N
+    path.write_text(bar_file(tmp_path).read_text()
+                    .replace("fx = 243750.0", "fx = 243750.0e6")
+                    .replace("qy = -3975.0", "qy = -3975.0e6").replace("E = 1.95e10", "E = 1.95e16"))
+    assert main(["solve", str(path)]) == 0
+    assert "  zones: 3 pairs stick, 13 slip, 0 are open\n" in stage_block(
+        capsys.readouterr().out, "stage 2 ('pull')")

@@ -195,9 +195,10 @@ def test_a_floating_body_that_touches_nowhere_cannot_start_and_is_told_why():
     model.add_load(fem.EdgeLoad("block", "top", pressure=1e5), "press")
     cm = contactlcp.ContactModel(model, [Interface("j", "block", "bottom", "base", "top",
                                                    friction=0.3, gap=1e-3)])
-    res = contactlcp.solve(cm, stages=[Stage("p", {"press": 1})])
-    assert res.status == "failed"
-    assert "cannot start" in res.message and "gap" in res.message
+    # the cause is the input (a body free within its gaps): bad input, not a status
+    with pytest.raises(ModelError, match=r"^stages: the load history cannot start: the "
+                                         r"unloaded state is not unique: .*Close the gap"):
+        contactlcp.solve(cm, stages=[Stage("p", {"press": 1})])
 
 
 def test_prescribed_displacement_as_a_case_is_scaled_by_its_factor():
@@ -320,3 +321,144 @@ def test_a_state_without_rates_jumps_to_the_solution_beyond_and_says_so():
     assert jumps and all("jumps from stick to open" in e.text for e in jumps)
     assert any("the state jumps at t" in w for w in res.warnings)
     assert res.final.checks_pass
+
+
+# ---- issue 27: exit codes and verdicts that tell the truth -----------------------------
+
+def _bar_cycles(n: int, cycles: int) -> list[Stage]:
+    return [Stage("q", {"pressure": 1})] + [
+        Stage(f"cycle {i}", {"pull": 1.0 if i % 2 == 0 else 0.0}) for i in range(cycles)]
+
+
+def test_the_step_limit_applies_to_each_stage_not_to_the_whole_history():
+    # ten pulls and releases of the bar (n = 8): 7 steps for the first pull, then 4 per
+    # stage, 44 in all. With the limit counted over the history, 12 steps stopped it in
+    # stage 4 (and the default limit stopped 1000 cycles of the 16-element bar in stage
+    # 321 of 1001)
+    n = 8
+    res = contactlcp.solve(staged_bar(n), stages=_bar_cycles(n, 10),
+                           monitor=Monitor("bar", n, "u"), max_steps=12)
+    assert res.status == "solved", res.message
+    steps = [s.steps for s in res.stages]
+    assert len(steps) == 11 and steps == [1, 7] + [4] * 9
+    assert max(steps) <= 12 < sum(steps) == 44
+    # every pull gives back the loaded state, every release the residual (closed form)
+    loaded, residual = bar_closed_form(n, [0.0])
+    got = [end_u(s.result) for s in res.stages[1:]]
+    assert np.allclose(got[0::2], loaded, rtol=1e-9, atol=0.0), (got, loaded)
+    assert np.allclose(got[1::2], residual, rtol=1e-9, atol=0.0), (got, residual)
+
+
+def _scaled_bar_history(factor: float):
+    stages = [Stage("press", {"pressure": factor}), Stage("pull", {"pull": factor}),
+              Stage("release", {"pull": 0.0})]
+    return contactlcp.solve(staged_bar(16), stages=stages, monitor=Monitor("bar", 16, "u"))
+
+
+def test_factors_of_1e16_follow_the_same_path_as_factors_of_1():
+    # the evolution's zero follows the size of the loads at their factors: with the zero
+    # of the loads at factor 1, the round-off of 1e21 N (3e4) was 1e5 times the zero and
+    # the pull stalled at t = 0.59625 until its step limit, 2400 steps
+    one, big = _scaled_bar_history(1.0), _scaled_bar_history(1e16)
+    assert big.status == one.status == "solved", big.message
+    path = [(s.steps, len(s.events)) for s in one.stages]
+    assert path == [(1, 0), (14, 13), (7, 19)]
+    assert [(s.steps, len(s.events)) for s in big.stages] == path
+    for a, b in zip(one.stages[1:], big.stages[1:]):
+        assert end_u(b.result) == pytest.approx(1e16 * end_u(a.result), rel=1e-9)
+        assert b.result.checks_pass
+
+
+def test_a_stage_whose_load_factor_stops_growing_fails_and_says_where(monkeypatch):
+    # without the zero following the factors (the state before the fix) the pull of
+    # factors 1e16 reaches t = 0.59625 (the 8th node from the end starts to slip:
+    # 7.5 f q h / F) and then its next step, 1.3e-17, is below the resolution of t: the
+    # stall is found after 20 events instead of running 2400 to the step limit
+    from contactlcp.contact.evolution import Evolution
+    monkeypatch.setattr(Evolution, "_rescale", lambda self, factors: None)
+    res = _scaled_bar_history(1e16)
+    assert res.status == "failed" and not res.success
+    pull = res.stages[1]
+    assert len(res.stages) == 2 and pull.status == "failed"
+    p = BAR
+    t = 7.5 * p["f"] * p["q"] * (p["L"] / 16) / p["F"]
+    assert f"{t:.6g}" == "0.59625"
+    assert pull.message.startswith(
+        "stage 2 ('pull'): the load factor stopped growing at t = 0.59625 after 20 events "
+        "with no change of state")
+    assert "pull = 5.9625e+15" in pull.message
+    assert pull.steps == 30 and len(pull.events) == 7
+    assert pull.factors_end["pull"] == pytest.approx(t * 1e16, rel=1e-12)
+
+
+def _nan_in_the_pull_rate(monkeypatch):
+    from contactlcp.contact.evolution import Evolution
+    rate_of = Evolution.rate_of
+
+    def with_nan(self, rates):
+        dq = rate_of(self, rates)
+        if rates.get("pull"):
+            dq[3] = np.nan
+        return dq
+    monkeypatch.setattr(Evolution, "rate_of", with_nan)
+
+
+def test_a_history_whose_state_is_not_finite_fails_with_the_reason(monkeypatch):
+    # a NaN in the rate of the pull (an overflowed product, say): the open-ended stage
+    # ran on to its max_parameter and the history was "solved", its curve garbage
+    _nan_in_the_pull_rate(monkeypatch)
+    res = contactlcp.solve(staged_bar(16), stages=[
+        Stage("press", {"pressure": 1}),
+        Stage("pull", grow={"pull": 1}, until="mechanism", max_parameter=5.0)])
+    assert res.status == "failed" and not res.success
+    end = res.stages[1]
+    assert end.status == "failed" and end.result.status == "failed"
+    # 16 pairs with friction: 48 LCP rows
+    assert end.message == ("stage 2 ('pull'): stopped at t = 0 (pressure = 1, pull = 0): the "
+                           "constant term of the LCP is not finite at t = 0 (1 of its 48 "
+                           "entries NaN or infinite).")
+
+
+def test_a_stage_state_with_a_nan_fails_naming_the_number(monkeypatch):
+    # a NaN in the recovered displacements passed every check (they were computed before
+    # it) and was written as the stage's solution
+    import contactlcp.history as history
+    recover = history.recover
+
+    def with_nan(basic, *args, **kw):
+        table, u, reactions, checks = recover(basic, *args, **kw)
+        dofs = basic.system.dofs
+        u = u.copy()
+        u[dofs.node_dofs[dofs.nodes("bar")[-1], 0]] = np.nan
+        return table, u, reactions, checks
+    monkeypatch.setattr(history, "recover", with_nan)
+    res = _scaled_bar_history(1.0)
+    assert res.status == "failed" and len(res.stages) == 1
+    press = res.stages[0]
+    assert press.status == "failed" and press.result.status == "failed"
+    assert ("But the state is not finite: the displacement at 1 DOF (first: u of node 16 "
+            "of body 'bar') NaN or infinite" in press.message)
+
+
+def test_stage_factors_the_solve_cannot_hold_are_bad_input_naming_the_field():
+    import math
+    import sys
+    # the bar: 17 nodes, 34 DOFs, its end 260 m from the origin; the largest force the
+    # solve holds is sqrt(1.8e308 / 34) / 1e6 (its squared sums), over the lever 260
+    bound = math.sqrt(sys.float_info.max / 34) / 1e6 / 260.0
+    assert f"{bound:.3g}" == "8.84e+144"
+    cm = staged_bar(16)
+    with pytest.raises(ModelError, match=(
+            r"^stages\[1\] \('pull'\): factors\.pull = 1e\+300 \(load case 'pull', its "
+            r"largest force 2\.44e\+05 at factor 1\): its nodal forces reach 2\.44e\+305, "
+            r"more than the largest this model can be solved for, 8\.84e\+144 .*give a "
+            r"smaller factor")):
+        contactlcp.solve(cm, stages=[Stage("press", {"pressure": 1}),
+                                     Stage("pull", {"pull": 1e300})])
+    with pytest.raises(ModelError, match=(
+            r"^stages\[1\] \('pull'\): max_parameter = 1e\+300 with grow\.pull = 1 .*"
+            r"reach 2\.44e\+305, .* give a smaller max_parameter")):
+        contactlcp.solve(cm, stages=[
+            Stage("press", {"pressure": 1}),
+            Stage("pull", grow={"pull": 1}, until="mechanism", max_parameter=1e300)])
+    # 1e16, well inside: solved (above)

@@ -22,7 +22,7 @@ from contactlcp.contact.formulation import ContactLCP, contact_lcp
 from contactlcp.contact.mechanism import Mechanism, mechanism
 from contactlcp.contact.pairs import Interface, Pairs, build_pairs, without_fixed_pairs
 from contactlcp.contact.recovery import PairTable, recover
-from contactlcp.contact.sanity import model_warnings, result_warnings
+from contactlcp.contact.sanity import model_warnings, not_finite, result_warnings
 from contactlcp.contact.stiffness import BasicSystem, basic_system
 from contactlcp.errors import ModelError
 from contactlcp.algorithms import ALGORITHMS, algorithm as registered
@@ -396,6 +396,12 @@ def _verdict(out: ContactResult, res: LCPResult, alg) -> None:
             out.message = (f"The LCP path ended after {res.steps} steps, but the result fails "
                            f"its checks ({', '.join(bad)}): numerical trouble, not a "
                            "solution.")
+        infinite = not_finite(out)
+        if infinite:          # a NaN passes no check and hides in none: name the number
+            out.status = "failed"
+            out.message = (f"The LCP path ended after {res.steps} steps, but the result is "
+                           f"not finite: {'; '.join(infinite)} NaN or infinite: numerical "
+                           "trouble, not a solution.")
     elif res.status == Status.RAY and res.ray is None:       # no direction to read
         out.status = "failed"
         out.message = "The LCP ended on a ray without a direction: " + res.message

@@ -1,12 +1,15 @@
 """Command line: ``contactlcp solve``, ``check``, ``study``, ``demo``, ``verify``, ``--version``.
 
 Exit codes (also in ``--help``): 0 solved (check: the model is valid; verify: every check
-passed); 1 bad input (a model file or option that is wrong, or an output directory that
-cannot be written); 2 solved with status mechanism (the LCP ended on a ray: the loads
-cannot be carried through the contacts; a load history: a mechanism inside a closed
-stage, while an open-ended stage that ends on its mechanism is 0); 3 no result: status
-"failed" (numerical trouble, e.g. a path end that fails its checks) or "max_steps" (step
-limit reached), or an internal error; 4 verification failed. Library code never prints;
+passed); 1 bad input (a model file or option that is wrong, loads or stage factors too
+large to be solved for, pairs whose dense matrices exceed the machine's memory, a load
+history that cannot start, or an output directory that cannot be written); 2 solved with
+status mechanism (the LCP ended on a ray: the loads cannot be carried through the
+contacts; a load history: a mechanism inside a closed stage, while an open-ended stage
+that ends on its mechanism is 0); 3 no result: status "failed" (numerical trouble, e.g. a
+path end that fails its checks, a state that is not finite, a stage whose load factor
+stopped growing) or "max_steps" (step limit reached; a load history: a stage at its own
+step limit), or an internal error; 4 verification failed. Library code never prints;
 this module and :mod:`contactlcp.console` (what the commands print) do.
 """
 
@@ -42,13 +45,16 @@ EXIT_CODES = (
     "exit codes:\n"
     "  0  solved (check: the model is valid; verify: every check passed)\n"
     "  1  bad input: the message names the file, table and field (or the option),\n"
-    "     or an --out folder that cannot be used (a file, not writable)\n"
+    "     or an --out folder that cannot be used (a file, not writable); also loads\n"
+    "     too large to solve for, a model too large for the machine's memory, a load\n"
+    "     history that cannot start\n"
     "  2  solved with status mechanism (an LCP ray): the loads cannot be carried\n"
     "     through the contacts; the message says which body moves how (a load\n"
     "     history: a mechanism inside a closed stage; an open-ended stage that\n"
     "     ends on its mechanism, at the collapse load factor, is exit code 0)\n"
-    "  3  no result: status failed (numerical trouble) or max_steps (step limit),\n"
-    "     with the message; or an internal error\n"
+    "  3  no result: status failed (numerical trouble, e.g. a state that is not\n"
+    "     finite) or max_steps (step limit; a load history: one stage at its own\n"
+    "     limit), with the message; or an internal error\n"
     "  4  verification failed (verify)\n"
     "  130, 143  interrupted (SIGINT: Ctrl-C, SIGTERM): an --out folder keeps the\n"
     "     complete files of its earlier run (a study: the finished cases)"
@@ -158,9 +164,10 @@ def _load(path: str):
 def history_exit(history) -> int:
     """The exit code of a load history: 0 when it ran to its end (an open-ended stage
     ending on its mechanism is its end), 2 when a mechanism formed inside a closed stage
-    (the loads cannot be carried), 3 when a stage failed."""
-    if not history.stages or history.status == "failed" or any(
-            s.status == "failed" for s in history.stages):
+    (the loads cannot be carried), 3 when it has no result: a stage failed or stopped at
+    its step limit (max_steps), or no stage ran."""
+    if not history.stages or history.status in ("failed", "max_steps") or any(
+            s.status in ("failed", "max_steps") for s in history.stages):
         return EXIT_INTERNAL
     last = history.stages[-1]
     if last.status == "mechanism" and not last.stage.open_ended:
@@ -489,7 +496,8 @@ def build_parser() -> argparse.ArgumentParser:
                          help="compression: artificial pre-compression; load: increasing "
                          "load (default: the file's [solver] algorithm)")
     solve_p.add_argument("--max-steps", type=int, metavar="N",
-                         help="step limit (default: the file's [solver] max_steps)")
+                         help="step limit (default: the file's [solver] max_steps); for "
+                         "a load history, the most events of each stage")
     solve_p.add_argument("--out", metavar="DIR", help="write the result files here "
                          "(created if missing; a new or empty folder, or one an earlier "
                          "run wrote: the files its summary.json lists are replaced, "

@@ -255,6 +255,8 @@ def _print_history(mf, history, seconds: float, units: dict) -> None:
     n_events = len(history.events)
     print(f"load history: {history.status} after {_n(len(history.stages), 'stage')}, "
           f"{_n(n_events, 'event')}, {_fmt_seconds(seconds)} ({phases} s)")
+    if not history.stages and history.message:   # no stage says why: the history does
+        print(f"  {history.message}")
     memory = _memory_line(history.memory)
     if memory:
         print(f"  {memory}")

@@ -22,8 +22,9 @@ from contactlcp.analysis import (CHECK_LIMITS, ContactResult, Internals, Prepare
 from contactlcp.contact.evolution import JUMP, Change, Evolution, _Singular
 from contactlcp.contact.formulation import limit_term, load_term
 from contactlcp.contact.recovery import mechanism, recover
-from contactlcp.contact.sanity import result_warnings
+from contactlcp.contact.sanity import not_finite, result_warnings
 from contactlcp.errors import ModelError
+from contactlcp.fem.checks import load_limits
 from contactlcp.lcp import LCPResult, Status, lemke
 from contactlcp.memory import PeakMemory
 from contactlcp.readonly import read_only
@@ -204,6 +205,11 @@ def _state(evo: Evolution, parts: LoadParts, factors, status_text: str, steps: i
         out.status = "failed"
         out.message = (f"{status_text} But the state fails its checks ({', '.join(bad)}): "
                        "numerical trouble, not a solution.")
+    infinite = not_finite(out)
+    if infinite:      # a NaN passes no check, and hides in none: say which number it is
+        out.status = "failed"
+        out.message = (f"{status_text} But the state is not finite: {'; '.join(infinite)} "
+                       "NaN or infinite: numerical trouble, not a solution.")
     out.warnings.extend(result_warnings(out))
     return out
 
@@ -224,6 +230,7 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
         if monitor is None:
             monitor = _default_monitor(model, stages)
         parts = LoadParts(prep)
+        _check_stage_sizes(stages, parts)
     t_parts = time.perf_counter()
     timings, memory = dict(prep.timings), dict(prep.memory)
     timings["load cases"], memory["load cases"] = t_parts - t_start, mem.peak_mb
@@ -234,9 +241,9 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
             evo = Evolution(prep.lcp, parts.q_zero(), parts.q_cases(), max_events=max_steps,
                             force_scale=parts.force_scale())
         except _Singular as e:
-            return HistoryResult([], "failed", f"The history cannot start: {e}.", monitor,
-                                 timings, list(prep.notes), list(prep.warnings),
-                                 memory=memory)
+            # a property of the model (a body free to move within its open gaps), not
+            # of a path: bad input, said as such
+            raise ModelError(f"stages: the load history cannot start: {e}") from None
         results: list[StageResult] = []
         factors = {c: 0.0 for c in parts.cases}
         status, message = "solved", ""
@@ -316,10 +323,24 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
                                    "there (a body that rocks or snaps onto another contact), "
                                    "which an event-by-event path cannot follow, or the rate "
                                    "problem is numerically singular.")
+            elif end_state.status == "max_steps":
+                res.status = "max_steps"
+                res.message = (f"{label}: stopped at its step limit at t = {end_state.t:.6g} "
+                               f"({_words(factors)}): {end_state.message}; raise max_steps "
+                               "([solver] max_steps, or --max-steps) to go on.")
+            elif end_state.status == "stalled":
+                res.status = "failed"
+                res.message = (f"{label}: {end_state.message}, at {_words(factors)}: "
+                               "numerical trouble, not a property of the structure.")
             else:
-                res.status = "max_steps" if end_state.status == "max_steps" else "failed"
+                res.status = "failed"
                 res.message = (f"{label}: stopped at t = {end_state.t:.6g} ({_words(factors)}): "
                                f"{end_state.message}.")
+            infinite = _infinite_curve(res.curve)
+            if infinite and res.status != "failed":
+                res.status = "failed"
+                res.message = (f"{label}: its curve is not finite ({infinite} NaN or "
+                               "infinite): numerical trouble, not a solution.")
             text = f"{res.message}"
             try:
                 res.result = _state(evo, parts, factors, text, steps, timings,
@@ -329,7 +350,9 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
                 res.status = "failed"
                 res.message += f" Its state could not be recovered: {e}."
             if res.result is not None and res.result.status != "solved":
-                if res.status == "solved":
+                if res.status in ("solved", "no_limit") or (
+                        res.status == "mechanism" and not_finite(res.result)):
+                    # a stage whose end state fails (a NaN, a check) has no result
                     res.status = "failed"
                     res.message = res.result.message
                 elif res.status == "mechanism":
@@ -339,6 +362,9 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
                                     " near a mechanism the state is ill-conditioned, so its "
                                     "forces are approximate (the load factor comes from the path, not from this state).")
             res.seconds = time.perf_counter() - t0
+            if res.result is not None and res.status in ("failed", "max_steps"):
+                # where a stage stopped short is a state, not its solution: say so there too
+                res.result.status = res.status
             jumped = evo.jumps[jumps_before:]
             if jumped:
                 where = ", ".join(f"{t:.6g}" for t in jumped[:5])
@@ -387,6 +413,62 @@ def _beyond(evo: Evolution, start: dict, rates: dict, t: float) -> str | None:
         return (f"the problem just beyond it (t = {t + dt:.6g}) has a solution (Lemke's "
                 "method from the current references)")
     return None
+
+
+def _check_stage_sizes(stages, parts: LoadParts) -> None:
+    """A stage whose factors (or an open-ended stage's ``max_parameter``) take the loads
+    beyond what the solve can hold (:func:`~contactlcp.fem.checks.load_limits`) is bad
+    input: a :class:`ModelError` naming the stage, the field and the case. The factors
+    of every case at the end of each stage are checked, summed over the cases as their
+    largest nodal forces (and prescribed displacements) at factor 1 would add."""
+    prep = parts.prep
+    limits = load_limits(prep.model, prep.system.dofs)
+    force = {c: float(np.abs(parts.f[c]).max(initial=0.0)) for c in parts.cases}
+    shift = {c: float(np.abs(parts.values[c]).max(initial=0.0)) for c in parts.cases}
+    factors = {c: 0.0 for c in parts.cases}
+    for i, stage in enumerate(stages):
+        where = f"stages[{i}]" + (f" ({stage.name!r})" if stage.name else "")
+        if stage.open_ended:
+            t = stage.max_parameter
+            field = {c: f"max_parameter = {t:g} with grow.{c} = {r:g}"
+                     for c, r in stage.grow.items()}
+        else:
+            t = 1.0
+            field = {c: f"factors.{c} = {v:g}" for c, v in stage.factors.items()}
+        factors = stage.factors_at(factors, t)
+        for size, check in ((force, limits.check_force),
+                            (shift, limits.check_displacement)):
+            total = sum(abs(factors.get(c, 0.0)) * size[c] for c in size)
+            if not total <= (limits.force if size is force else limits.displacement):
+                c = max(size, key=lambda c: abs(factors.get(c, 0.0)) * size[c])
+                what = field.get(c, f"the factor {factors[c]:g} of load case {c!r} held "
+                                    "from an earlier stage")
+                fix = ("give a smaller max_parameter (the stage ends at its mechanism "
+                       "anyway: a bound a few times the expected collapse factor is enough)"
+                       if stage.open_ended and c in stage.grow
+                       else "give a smaller factor, or check the load case's loads and units")
+                check(total, where, f"{what} (load case {c!r}, its largest "
+                                    f"{'force' if size is force else 'displacement'} "
+                                    f"{size[c]:.3g} at factor 1)", fix)
+
+
+def _infinite_curve(curve: dict) -> str:
+    """What of a stage's curve (:attr:`StageResult.curve`) is not finite, in words, or
+    ``""``."""
+    bad = []
+    for key in ("parameter", "displacement"):
+        v = np.asarray(curve.get(key, ()), dtype=float)
+        if not np.all(np.isfinite(v)):
+            bad.append(f"the {'stage parameter' if key == 'parameter' else 'monitored displacement'} "
+                       f"at {v.size - np.count_nonzero(np.isfinite(v))} points")
+    for key, what in (("factors", "the factor of case"), ("normal", "ΣN of interface"),
+                      ("tangential", "ΣT of interface")):
+        for name, v in curve.get(key, {}).items():
+            v = np.asarray(v, dtype=float)
+            if not np.all(np.isfinite(v)):
+                bad.append(f"{what} {name!r} at {v.size - np.count_nonzero(np.isfinite(v))} "
+                           "points")
+    return "; ".join(bad)
 
 
 def _kind(ch: Change) -> str:

@@ -52,6 +52,11 @@ MAX_JUMPS = 20
 SINGULAR = 1e-10
 #: pivots between refactorisations of the basis
 REFACTOR_EVERY = 50
+#: events in a row at one stage parameter, with no change of state, after which a stage
+#: has stalled: the step to the next event is below the resolution of ``t`` (a value
+#: that is round-off, larger than the zero, keeps falling by nothing), so every further
+#: event repeats the last one
+STALL = 20
 
 OPEN, STICK, SLIP_P, SLIP_M = 0, 1, 2, 3
 STATE_WORDS = {OPEN: "open", STICK: "stick", SLIP_P: "slip +t", SLIP_M: "slip -t"}
@@ -94,7 +99,8 @@ class StageEnd:
     """How a stage ended: ``status`` ``"end"`` (its parameter reached ``t_end``),
     ``"mechanism"`` (the rate problem has no solution at ``t``: ``ray_z`` the free
     motion), ``"no_limit"`` (an open-ended stage reached its largest parameter),
-    ``"failed"`` (``message`` why), ``"max_steps"``."""
+    ``"failed"`` (``message`` why, e.g. a state that is not finite), ``"max_steps"``
+    (the stage's own step limit), ``"stalled"`` (``t`` stopped growing: ``message``)."""
 
     status: str
     t: float
@@ -127,6 +133,7 @@ class Evolution:
         self.free_when_open = (kind_t == COULOMB) | (kind_t == ROUGH)
         self.q_zero = q_zero
         self.q_cases = q_cases
+        #: the most events of one stage (each stage has its own)
         self.max_events = max_events or 50 * max(n, 10)
         self.factors = {c: 0.0 for c in q_cases}
         self.s_ref = np.zeros(mt)
@@ -142,6 +149,8 @@ class Evolution:
                                      + [np.abs(q).max(initial=0.0) for q in q_cases.values()]
                                      + [1e-300])
         scale_M = max(float(np.abs(self.M).max(initial=0.0)), 1e-300)
+        self._scale_q, self._scale_M = scale_q, scale_M
+        self._case_size = {c: float(np.abs(q).max(initial=0.0)) for c, q in q_cases.items()}
         # zero of a w (force) and of a z (displacement) variable; rates alike per unit t
         self.scale = np.concatenate([np.full(n, scale_q), np.full(n, scale_q / scale_M)])
         # tangential index k of rows m + k (t+) and m + mt + k (t−)
@@ -153,6 +162,20 @@ class Evolution:
         self.open = lcp.pairs.g0 > self._tol_z()
 
     # ------------------------------------------------------------------ the LCP data
+    def _rescale(self, factors: dict[str, float]) -> None:
+        """The scales of zero for the loads at ``factors``: the force scale given (the
+        loads at factor 1), or the largest force of a case at its factor when that is
+        larger. The round-off of a state is relative to the forces it carries: with
+        factors of 1e16 a value of 3e4 is round-off of 1e21 N, but 1.3e5 times the zero
+        of the loads at factor 1, and the step to where it would reach zero (1e-17) was
+        below the resolution of t: the stage stalled."""
+        big = max([self._scale_q] + [abs(f) * self._case_size.get(c, 0.0)
+                                     for c, f in factors.items() if f])
+        if big != self.scale[0]:
+            n = self.n
+            self.scale[:n] = big
+            self.scale[n:] = big / self._scale_M
+
     def _tol_z(self) -> float:
         return ZERO * self.scale[self.n]
 
@@ -269,13 +292,17 @@ class Evolution:
         left = list(leaving_pos)
         for v in entering:
             d = self.basis.direction(v)
+            # the entries in the units of the scaled LCP: a direction mixes forces per
+            # displacement and pure numbers, so raw sizes depend on the units (the bar
+            # in µN and µPa, every stiffness 1e6 times larger, had its release "singular")
+            ds = np.abs(d) * (self.scale[v] / self.scale[self.basis.basis])
             cand = np.asarray(left)
-            piv = np.abs(d[cand])
+            piv = ds[cand]
             j = int(np.argmax(piv))
-            if not piv[j] > 1e-11 * max(np.abs(d).max(), 1e-300):
+            if not piv[j] > 1e-11 * max(ds.max(), 1e-300):
                 return False
             p = int(cand[j])
-            if not piv[j] * self.scale[v] / self.scale[self.basis.basis[p]] > SINGULAR:
+            if not piv[j] > SINGULAR:
                 return False                   # a pivot on round-off: a singular basis
             self.basis.pivot(p, v, d, self.basis.beta[p] / d[p])
             left.pop(j)
@@ -528,9 +555,17 @@ class Evolution:
         dq = self.rate_of(rates)
         t = 0.0
         jumps = 0
+        events_before = self.events
+        still = 0                       # events in a row at this t with no change
+        names = set(start) | set(rates)
         while True:
             changes: list[Change] = []
             q_t = q0 + t * dq
+            self._rescale({c: start.get(c, 0.0) + t * rates.get(c, 0.0) for c in names})
+            if not np.all(np.isfinite(q_t)):
+                return StageEnd("failed", t, self.events, message=(
+                    f"the constant term of the LCP is not finite at t = {t:.6g} "
+                    f"({_count_bad(q_t)} of its {n} entries NaN or infinite)"))
             out, q_t = self.decide(t, q_t, dq, changes)
             q0 = q_t - t * dq           # references moved into the constant term
             self.factors = {c: start.get(c, 0.0) + t * rates.get(c, 0.0)
@@ -554,12 +589,18 @@ class Evolution:
                 if kind == "mechanism":
                     return StageEnd("mechanism", t, self.events, ray_z=what)
                 return StageEnd("failed", t, self.events, message=what)
+            bad = _count_bad(self._beta) + _count_bad(self._rho)
+            if bad:
+                return StageEnd("failed", t, self.events, message=(
+                    f"the state is not finite at t = {t:.6g}: {bad} of the basic values "
+                    "and their rates are NaN or infinite"))
             if t >= t_end:
                 return StageEnd("end", t, self.events)
-            self.events += 1
-            if self.events > self.max_events:
+            if self.events - events_before >= self.max_events:
                 return StageEnd("max_steps", t, self.events,
-                                f"stopped after {self.max_events} events")
+                                f"the step limit of {self.max_events} steps per stage "
+                                "(max_steps) is reached")
+            self.events += 1
             beta, rho = self._beta, self._rho
             free = self._free_positions()
             tol = ZERO * self.scale[self.basis.basis]
@@ -569,10 +610,20 @@ class Evolution:
                 dt = float(steps.min())
             else:
                 dt = np.inf
-            if t + dt >= t_end:
-                t = t_end
-            else:
-                t = t + dt
+            t_next = t_end if t + dt >= t_end else t + dt
+            still = still + 1 if (t_next == t and not changes) else 0
+            if still >= STALL:
+                return StageEnd("stalled", t, self.events, message=(
+                    f"the load factor stopped growing at t = {t:.6g} after {still} events "
+                    "with no change of state (the step to the next event, "
+                    f"{dt:.3g}, is below the resolution of t: a value that is "
+                    "round-off keeps reaching zero)"))
+            t = t_next
+
+
+def _count_bad(a: np.ndarray) -> int:
+    """How many entries of ``a`` are NaN or infinite."""
+    return int(a.size - np.count_nonzero(np.isfinite(a)))
 
 
 #: the largest rate problem solved by enumeration when Lemke's method ends on a ray

@@ -17,7 +17,7 @@ from contactlcp.fem import Gravity
 from contactlcp.fem.loads import combination
 
 __all__ = ["side_warnings", "model_warnings", "result_warnings", "largest_displacement",
-           "SMALL_DISPLACEMENT"]
+           "not_finite", "SMALL_DISPLACEMENT"]
 
 #: the largest displacement, as a fraction of the model size, that small-displacement
 #: theory (which the method assumes) is taken to cover before a warning
@@ -146,4 +146,44 @@ def free_motion_warnings(result) -> list[str]:
                    f"not its position along that motion, which costs no force; the "
                    f"displacements are given with the least such motion. Add a support "
                    f"against it (or a contact that does) if the displacements matter")
+    return out
+
+
+#: the pair table's columns that every pair has (the contact stresses are NaN by design
+#: at a pair without tributary length, and follow from the forces elsewhere)
+_TABLE_NUMBERS = (("x_n", "normal force x_n"), ("x_t", "tangential force x_t"),
+                  ("gap", "gap"), ("slip", "slip"), ("since_reference", "slip since the "
+                  "reference"), ("limit", "friction limit"))
+
+
+def not_finite(result) -> list[str]:
+    """The quantities of a recovered result (a ``ContactResult`` with a pair table) that
+    are not finite, each named with its count and its first place, e.g. ``"the
+    displacement u at 3 DOFs (first: u of node 16 of body 'bar')"``; empty when every
+    number that is reported (pair table, displacements, reactions, checks, load factor)
+    is finite. The stresses of the files follow linearly from the displacements."""
+    out = []
+    table, sol = result.table, result.solution
+    pairs = result.pairs
+    if table is not None:
+        for key, what in _TABLE_NUMBERS:
+            v = getattr(table, key, None)
+            if v is None:
+                continue
+            bad = np.flatnonzero(~np.isfinite(np.asarray(v, dtype=float)))
+            if bad.size:
+                out.append(f"the {what} of {bad.size} pair{'s' * (bad.size != 1)} (first: "
+                           f"{pairs.describe(int(bad[0]))})")
+    if sol is not None:
+        for v, what in ((sol.u, "displacement"), (sol.reactions, "support reaction")):
+            bad = np.flatnonzero(~np.isfinite(v))
+            if bad.size:
+                out.append(f"the {what} at {bad.size} DOF{'s' * (bad.size != 1)} (first: "
+                           f"{sol.dofs.describe_dof(int(bad[0]))})")
+    for k, v in result.checks.items():
+        if isinstance(v, (int, float, np.number)) and not np.isfinite(v):
+            out.append(f"the check {k!r} ({v!r})")
+    lam = getattr(result, "load_factor", None)
+    if lam is not None and not np.isfinite(lam):
+        out.append(f"the load factor ({lam!r})")
     return out
