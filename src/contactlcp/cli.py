@@ -181,8 +181,8 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if args.all_stages and not staged:
         raise ModelError(f"--all-stages: {mf.source} has no load history; it is for a "
                          "model with [[stages]] (leave the option out)")
-    files = result_files.SOLVE_FILES + (result_files.HISTORY_FILES if staged else ())
-    out = (result_files.prepare_output_dir(args.out, files, inputs=mf.inputs) if args.out
+    out = (result_files.prepare_output_dir(args.out, _solve_files(args, staged),
+                                           inputs=mf.inputs) if args.out
            else None)  # checked before solving
     report_to = _report_path(args.report, out, mf.inputs)
     units = dict(result_files.units_of(mf.units), stress_unit=args.stress_unit)
@@ -218,6 +218,19 @@ def cmd_solve(args: argparse.Namespace) -> int:
         print(f"contactlcp solve: status {result.status!r} (exit code {code})",
               file=sys.stderr)
     return code
+
+
+def _solve_files(args, staged: bool) -> tuple[str, ...]:
+    """The names ``solve --out`` may write with these options (checked before solving:
+    none may be a file of the user's, a folder, or an input)."""
+    figures = () if args.no_figures else result_files.FIGURE_FILES + (
+        result_files.HISTORY_FIGURE_FILES if staged else ())
+    report = (REPORT_FILE,) if args.report is True or (
+        args.report is not None and args.out is not None
+        and Path(args.report).resolve() == (Path(args.out) / REPORT_FILE).resolve()) else ()
+    data = tuple(f for f in result_files.SOLVE_FILES
+                 if f not in result_files.FIGURE_FILES and f != REPORT_FILE)
+    return data + (("history.csv",) if staged else ()) + figures + report
 
 
 def _finish_history(args, mf, history, seconds: float, units: dict, out,

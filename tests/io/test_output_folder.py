@@ -252,3 +252,35 @@ def test_write_outputs_moves_the_set_in_with_the_manifest_last(tmp_path, monkeyp
         "summary.json", "a.csv", "sub/b.png"]
     assert json.loads((tmp_path / "summary.json").read_text())["files"] == [
         "summary.json", "a.csv", "sub/b.png"]
+
+
+def test_a_users_file_at_a_name_the_run_writes_is_refused_before_solving(
+        tmp_path, capsys, nothing_solved):
+    """Found by the campaign (tests/test_campaign_outputs.py): a folder of an earlier run,
+    the user's own report.html added, then --report: it was replaced."""
+    (tmp_path / "summary.json").write_text(json.dumps({"files": ["summary.json"]}))
+    (tmp_path / "report.html").write_text("<html>mine</html>")
+    assert main(["solve", str(BLOCK), "--out", str(tmp_path), "--report"]) == 1
+    assert "report.html was not written by contactlcp" in capsys.readouterr().err
+    assert (tmp_path / "report.html").read_text() == "<html>mine</html>"
+
+
+def test_without_report_a_users_report_html_is_no_obstacle(tmp_path):
+    (tmp_path / "summary.json").write_text(json.dumps({"files": ["summary.json"]}))
+    (tmp_path / "report.html").write_text("<html>mine</html>")
+    assert main(["solve", str(BLOCK), "--out", str(tmp_path), "--no-figures"]) == 0
+    assert (tmp_path / "report.html").read_text() == "<html>mine</html>"
+
+
+def test_the_last_guard_before_the_renames_keeps_a_users_file(tmp_path):
+    """A name not known before solving (a figure of a study, a stage file) that a user's
+    file holds: nothing is moved in, the earlier set stays."""
+    (tmp_path / "summary.json").write_text(json.dumps({"files": ["summary.json", "a.csv"]}))
+    (tmp_path / "a.csv").write_text("earlier run")
+    (tmp_path / "b.png").write_text("the user's")
+    before = contents(tmp_path)
+    steps = [lambda d: (d / "a.csv").write_text("new") and d / "a.csv",
+             lambda d: (d / "b.png").write_text("new") and d / "b.png"]
+    with pytest.raises(outputs.OutputDirError, match="b.png was not written by contactlcp"):
+        outputs.write_outputs(tmp_path, steps, {"status": "solved"})
+    assert contents(tmp_path) == before

@@ -127,7 +127,8 @@ def prepare_output_dir(path, files: tuple[str, ...] = OUTPUT_FILES,
     if missing, make sure it is a folder one can write in, that it is new, empty or
     contactlcp's (it holds a manifest, :func:`listed_files`), that none of ``files`` (the
     names the run will write, e.g. :data:`SOLVE_FILES`) is a folder, nor the folder of
-    one a file or a link, and that no file of ``inputs`` (the model file, its meshes) is
+    one a file or a link, nor a file of the user's (one no manifest lists: it would be
+    replaced), and that no file of ``inputs`` (the model file, its meshes) is
     one the run would replace or remove. Nothing is removed here. Raises
     :class:`OutputDirError` naming ``option`` and the path as given, with what to do;
     returns the folder."""
@@ -181,6 +182,12 @@ def prepare_output_dir(path, files: tuple[str, ...] = OUTPUT_FILES,
                  f"manifest of an earlier run ({' or '.join(MANIFEST_FILES)}); contactlcp "
                  "replaces only the files its own manifest lists",
                  "give a new or empty folder, or one an earlier contactlcp run wrote")
+    for name in files:      # a file of the user's where this run writes one of its own
+        target = out / name
+        if (target.is_file() or target.is_symlink()) and name not in (listed or ()):
+            fail(f"{target} was not written by contactlcp (no manifest in the folder lists "
+                 "it), but this run writes a file of that name",
+                 "move it away or give another folder")
     doomed = {(out / n).resolve() for n in (listed or ())} | {
         (out / n).resolve() for n in files}
     for item in inputs:
@@ -302,6 +309,14 @@ def write_outputs(out_dir, steps, summary: dict | None = None,
         if outside:
             raise RuntimeError(f"a result file was written outside the output folder: "
                                f"{outside[0]}")
+        listed = set(listed_files(out) or ())
+        taken = [n for n in names if n not in listed
+                 and ((out / n).is_file() or (out / n).is_symlink())]
+        if taken:                # the user's file: never replaced (checked before solving
+            raise OutputDirError(   # for the names known then; here for every name)
+                f"{out / taken[0]} was not written by contactlcp (no manifest in the folder "
+                "lists it), but this run writes a file of that name; move it away or give "
+                "another folder (nothing was written)")
         record = dict(summary or {})
         record[MANIFEST] = names
         text = json.dumps(_finite(record), indent=2, allow_nan=False) + "\n"

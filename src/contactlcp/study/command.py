@@ -80,8 +80,9 @@ def cmd_study(args: argparse.Namespace) -> int:
                          "interfaces.<name>.friction=0.2:0.6:9) or a [study] table")
     study = make_study(doc, vary, zipped, args.model, where)
     out = Path(args.out or "study")
-    result_files.prepare_output_dir(out, study_files.STUDY_FILES, option="--out",
-                                    inputs=(args.model,))
+    result_files.prepare_output_dir(
+        out, study_files.STUDY_FILES + (("study_report.html",) if args.report else ()),
+        option="--out", inputs=(args.model,))
     n = len(study.cases)
     print(f"study of {args.model}: {n} {'case' if n == 1 else 'cases'} "
           f"({'zipped' if study.zip else 'grid'}; "
