@@ -289,6 +289,12 @@ def test_a_history_that_cannot_start_is_bad_input_with_its_reason(tmp_path, caps
                           "move within its open gaps")
     assert "Close the gap where it rests (g0 = 0) or support it" in err
     assert not (out / "summary.json").exists()
+    # and check, which promises a model that can be solved, says the same
+    assert main(["check", str(path)]) == 1
+    assert "stages: the load history cannot start" in capsys.readouterr().err
+    assert main(["check", str(bar_file(tmp_path))]) == 0
+    assert ("  load history: 3 stages, within the load limits; its unloaded state is unique, "
+            "so it can start\n" in capsys.readouterr().out)
 
 
 def test_loads_and_factors_too_large_to_solve_for_are_bad_input_before_solving(tmp_path,
@@ -316,6 +322,8 @@ def test_loads_and_factors_too_large_to_solve_for_are_bad_input_before_solving(t
     assert (f"stages[1] ('pull'): factors.pull = 1e+300 (load case 'pull', its largest force "
             f"2.44e+05 at factor 1): its nodal forces reach 2.44e+305, more than the largest "
             f"this model can be solved for, {bound}" in err)
+    assert main(["check", str(bar_file(tmp_path, pull=1e300))]) == 1
+    assert "stages[1] ('pull'): factors.pull = 1e+300" in capsys.readouterr().err
     # the same load in µN (and E in µPa) is the same model: solved, as in N
     path.write_text(bar_file(tmp_path).read_text()
                     .replace("fx = 243750.0", "fx = 243750.0e6")

@@ -369,6 +369,13 @@ def cmd_check(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     t0 = time.perf_counter()
     prepared = mf.prepare()                     # names the file in a ModelError
+    n_stages = 0
+    if cm.stages:                               # and a history that cannot start
+        from contactlcp.history import check_history
+        try:
+            n_stages = check_history(prepared, cm.stages, cm.monitor)
+        except ModelError as e:
+            raise ModelError(f"{mf.source}: {e}") from None
     seconds = time.perf_counter() - t0
     system, pairs, notes = prepared.system, prepared.pairs, prepared.notes
     all_pairs = prepared.all_pairs                 # with the pairs left out
@@ -417,6 +424,9 @@ def cmd_check(args: argparse.Namespace) -> int:
         print(f"    {label:<24} Fx {fx: .6g}  Fy {fy: .6g}  M {mz: .6g}")
     print(f"  basic system factorized and contact stiffness computed "
           f"({_n(prepared.basic.n_links, 'link')}) in {_fmt_seconds(seconds)}")
+    if n_stages:
+        print(f"  load history: {_n(n_stages, 'stage')}, within the load limits; its "
+              "unloaded state is unique, so it can start")
     for note in notes:
         print(f"  note: {note}")
     for warning in prepared.warnings:

@@ -30,7 +30,7 @@ from contactlcp.memory import PeakMemory
 from contactlcp.readonly import read_only
 from contactlcp.stages import (HistoryEvent, HistoryResult, Monitor, StageResult, as_stages)
 
-__all__ = ["solve_history", "LoadParts"]
+__all__ = ["solve_history", "check_history", "LoadParts"]
 
 
 class LoadParts:
@@ -237,13 +237,7 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
     with PeakMemory() as mem:
         pairs, dofs = prep.pairs, prep.system.dofs
         monitored = parts.functional(_monitor_vector(monitor, dofs))
-        try:
-            evo = Evolution(prep.lcp, parts.q_zero(), parts.q_cases(), max_events=max_steps,
-                            force_scale=parts.force_scale())
-        except _Singular as e:
-            # a property of the model (a body free to move within its open gaps), not
-            # of a path: bad input, said as such
-            raise ModelError(f"stages: the load history cannot start: {e}") from None
+        evo = _evolution(parts, max_steps)
         results: list[StageResult] = []
         factors = {c: 0.0 for c in parts.cases}
         status, message = "solved", ""
@@ -413,6 +407,31 @@ def _beyond(evo: Evolution, start: dict, rates: dict, t: float) -> str | None:
         return (f"the problem just beyond it (t = {t + dt:.6g}) has a solution (Lemke's "
                 "method from the current references)")
     return None
+
+
+def _evolution(parts: LoadParts, max_steps: int | None = None) -> Evolution:
+    """The evolution of ``parts``' prepared model at its unloaded state; a
+    :class:`ModelError` where there is none: a property of the model (a body free to
+    move within its open gaps), not of a path, so bad input, said as such."""
+    prep = parts.prep
+    try:
+        return Evolution(prep.lcp, parts.q_zero(), parts.q_cases(), max_events=max_steps,
+                         force_scale=parts.force_scale())
+    except _Singular as e:
+        raise ModelError(f"stages: the load history cannot start: {e}") from None
+
+
+def check_history(prep: PreparedModel, stages, monitor: Monitor | None = None) -> int:
+    """What :func:`solve_history` finds wrong before its first event, without following
+    the history (``contactlcp check`` runs it): the stages against the model's cases,
+    the monitor, the stage factors against the load limits, and a history that cannot
+    start. Raises :class:`ModelError`; returns the number of stages."""
+    stages = as_stages(stages, list(prep.model.load_cases))
+    _check_monitor(monitor, prep.model)
+    parts = LoadParts(prep)
+    _check_stage_sizes(stages, parts)
+    _evolution(parts)
+    return len(stages)
 
 
 def _check_stage_sizes(stages, parts: LoadParts) -> None:
