@@ -166,7 +166,7 @@ class ContactResult:
         return {} if self.table is None else self.table.counts()
 
     def checks_verdict(self) -> str:
-        """``all 6 checks within their limits`` or the checks that are not (or ``not
+        """``all 7 checks within their limits`` or the checks that are not (or ``not
         checked`` without a solution)."""
         if self.table is None:
             return "not checked"

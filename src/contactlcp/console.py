@@ -27,7 +27,7 @@ CHECK_NOTES = {
 
 
 def _print_checks(result: ContactResult) -> None:
-    print("  checks (relative to the loads and the largest displacement; limit, verdict):")
+    print("  checks (relative to the forces and the largest displacement; limit, verdict):")
     for key, value in result.checks.items():
         limit = CHECK_LIMITS.get(key)
         if limit is None:

@@ -1,5 +1,6 @@
-"""The checks that every recovered result carries (method.md section 6): equilibrium of
-the whole model and of every body, penetration, tension, the friction cone,
+"""The checks that every recovered result carries (method.md section 6): the nodal
+residual ``K u − f − f_contact`` of every body, equilibrium of the whole model and of
+every body, penetration, tension, the friction cone,
 complementarity, and the consistency of the result with the LCP's own gaps and forces.
 
 Each check is a relative value, measured in scales the data cannot inflate
@@ -14,6 +15,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+import scipy.sparse as sp
 
 from contactlcp.contact.pairs import COULOMB, FRICTIONLESS, ROUGH, TRESCA, Pairs
 from contactlcp.fem import LinearSystem
@@ -98,11 +100,18 @@ class CheckInput:
     x_other: np.ndarray
     gap_lcp: np.ndarray
     scales: Scales
+    #: the displacement field (all DOFs) [m] and its deformation alone (``u`` less the
+    #: floating modes and the fitted prescribed rigid motion); None: no nodal residual
+    u: np.ndarray | None = None
+    u_def: np.ndarray | None = None
 
 
 def checks(state: CheckInput) -> dict[str, float]:
-    """Every check of a recovered result, each relative to its scale: ``equilibrium``
-    (the whole model), ``body equilibrium`` (the worst body, joined bodies as one),
+    """Every check of a recovered result, each relative to its scale: ``nodal
+    residual`` (``K u − f − f_contact`` node by node on the free DOFs of every body,
+    :func:`_nodal_residual`; 0 without a displacement field), on top of it the
+    resultant balances ``equilibrium`` (the whole model) and ``body equilibrium`` (the
+    worst body, joined bodies as one),
     ``penetration``, ``tension``, ``cone violation``, ``gap consistency`` and ``force
     consistency`` (against the LCP's values: information), ``gap couple`` (the couple
     ``g0 x_t`` of pairs across an initial gap, left in the balance by node-to-node
@@ -141,7 +150,10 @@ def checks(state: CheckInput) -> dict[str, float]:
     cone[coulomb] = np.abs(table.x_t[coulomb]) - pairs.friction[coulomb] * table.x_n[coulomb]
     tres = pairs.kind == TRESCA
     cone[tres] = np.abs(table.x_t[tres]) - pairs.limit[tres]
+    residual = (_nodal_residual(system, state.u, state.u_def, contact, floor)
+                if state.u is not None else 0.0)
     return {
+        "nodal residual": residual,
         "equilibrium": float(eq),
         "body equilibrium": float(worst_body),
         "penetration": float(max(0.0, -table.gap.min()) / dscale) if pairs.m else 0.0,
@@ -228,3 +240,63 @@ def _balance(dofmap, mask: np.ndarray, total: np.ndarray, known: np.ndarray,
     sm = max((float(np.abs(kx).sum()) + float(np.abs(ky).sum())) * max(size, 1e-300)
              + float(np.abs(km).sum()), max(floor, sc) * max(size, 1e-300))
     return max(abs(fx.sum()) / sx, abs(fy.sum()) / sy, abs(mz.sum()) / sm)
+
+
+#: the nodal residual counts ``K`` times a rigid motion (zero strain in exact arithmetic)
+#: at this fraction of ``|K| |motion|``: its round-off, measured at up to 2e-16 of that
+#: (a block 1e12 stiffer than its base, floating on it or pushed into it), then weighs
+#: 2e-13, the size of the round-off of every other residual (see :func:`_nodal_residual`)
+RIGID_ROUND_OFF = 1e-3
+#: a body whose forces are below this fraction of the largest internal force of the
+#: model is measured against that: its residual is round-off of the whole model's solve
+#: (the middle of three plates, untouched at a stage: 2.5e-7 N, 1.7e-16 of the model's
+#: 1.5e9 N), weighed like the rigid motions' round-off
+NODAL_FLOOR = 1e-3
+
+
+def _nodal_residual(system: LinearSystem, u: np.ndarray, u_def: np.ndarray,
+                    contact: np.ndarray, floor: float) -> float:
+    """The nodal equilibrium of every body: the largest ``|K u − f − f_contact|`` on
+    its free DOFs (neither supported nor prescribed) relative to its scale, of the
+    worst body; translations (N) and rotations (N·m) each in their own scale.
+
+    ``r`` is formed from the reported field ``u`` itself, so an error in how ``u`` was
+    put together (a deformation, the floating modes, the fitted prescribed rigid motion)
+    shows, and ``contact`` holds the pair forces as the formulation distributes them
+    (node to node, mortar and node-to-segment weights on side B). The scale of a body is
+    the largest, over its free DOFs, of ``Σ_j |K_ij| |u_def,j| + |f_i| + |f_contact,i|``
+    with ``u_def`` the deformation alone (what the internal forces are made of: loads
+    1e10 times larger scale it and the residual alike), plus ``RIGID_ROUND_OFF × Σ_j
+    |K_ij| |u_j − u_def,j|`` for the rigid motions. ``|K|`` times a stiff body's motion
+    is not a force it carries (2e8 times its forces for a block 1e8 stiffer than the
+    base it floats on: against it any error would pass), only what bounds the round-off
+    of ``K u``: counted at 1e-3, a non-rigid error of a body's motion is seen from 1e-13
+    of the motion on (500 times the resolution of the field itself, eps × motion). At
+    least ``NODAL_FLOOR`` of the model's largest internal force and ``floor`` (the
+    balances' floor). Sparse and vectorised: one product with ``K``, two with ``|K|``
+    (0.06–0.12 s at 460k DOFs, about 1 % of the solve)."""
+    K = sp.csr_matrix(system.K)
+    dm = system.dofs
+    n = dm.n_dofs
+    free = np.ones(n, bool)
+    free[system.fixed] = False
+    absK = sp.csr_matrix((np.abs(K.data), K.indices, K.indptr), shape=K.shape)
+    # one more entry, zero, for index −1 (a node without that DOF); supported DOFs zero
+    r = np.zeros(n + 1)
+    r[:n] = np.where(free, np.abs(K @ u - system.f - contact), 0.0)
+    s_def = np.zeros(n + 1)
+    s_def[:n] = np.where(free, absK @ np.abs(u_def) + np.abs(system.f) + np.abs(contact), 0.0)
+    s = s_def.copy()
+    s[:n] += RIGID_ROUND_OFF * np.where(free, absK @ np.abs(u - u_def), 0.0)
+    nd = dm.node_dofs
+    kinds = (slice(0, 2), slice(2, 3))               # translations, rotations
+    least = [max(NODAL_FLOOR * float(s_def[nd[:, k]].max(initial=0.0)), floor, 1e-300)
+             for k in kinds]
+    worst = 0.0
+    for b in system.model.bodies:
+        body = nd[dm.nodes(b.name)]
+        for k, low in zip(kinds, least):
+            dofs = body[:, k]
+            if dofs.size:
+                worst = max(worst, float(r[dofs].max()) / max(float(s[dofs].max()), low))
+    return worst

@@ -328,6 +328,6 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float,
                       given_limit=pairs.kind == TRESCA, free_motions=free_motions)
 
     checks = _all_checks(CheckInput(system, pairs, table, reactions, contact, x, x_field,
-                                    z[:m], scales))
+                                    z[:m], scales, u, u_def))
     return table, u, reactions, checks
 
