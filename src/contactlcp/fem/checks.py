@@ -4,6 +4,7 @@ the body, element or node and saying what to do."""
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,15 +58,35 @@ class LoadLimits:
                 f"({self.why_displacement}); " + (fix or "check the value and its units"))
 
 
+#: the shortest element side of each mesh seen: ``id(mesh) -> (weak reference, value)``
+#: (every load of a model file is tried on the model as it is read: one pass per mesh)
+_SIDES: dict[int, tuple] = {}
+
+
 def _shortest_side(body) -> float:
     """The shortest distance between consecutive nodes of an element of ``body`` (an
     element's side, or half of one for a midside node): the scale of its element size."""
-    X = body.mesh.nodes[body.mesh.elements]
-    if X.shape[1] < 2:
-        return 0.0
-    d = np.hypot(*(np.roll(X, -1, axis=1) - X).transpose(2, 0, 1))
-    d = d[d > 0]
-    return float(d.min()) if d.size else 0.0
+    mesh = body.mesh
+    seen = _SIDES.get(id(mesh))
+    # (the arrays by identity: the mesh holds them while it lives, and the cache holds
+    # neither, so a mesh given new nodes is measured again and a dead one frees them)
+    key = (id(mesh.nodes), id(mesh.elements))
+    if seen is not None and seen[0]() is mesh and seen[1] == key:
+        return seen[2]
+    el, x, y = mesh.elements, mesh.nodes[:, 0], mesh.nodes[:, 1]
+    best = math.inf
+    k = el.shape[1] if el.ndim == 2 else 0
+    for j in range(k if k > 1 else 0):
+        a, b = el[:, j], el[:, (j + 1) % k]
+        d2 = (x[a] - x[b]) ** 2 + (y[a] - y[b]) ** 2
+        d2 = d2[d2 > 0]
+        if d2.size:
+            best = min(best, float(d2.min()))
+    out = math.sqrt(best) if math.isfinite(best) else 0.0
+    if len(_SIDES) > 256:
+        _SIDES.clear()
+    _SIDES[id(mesh)] = (weakref.ref(mesh), key, out)
+    return out
 
 
 def load_limits(model, dofmap) -> LoadLimits:
@@ -89,7 +110,6 @@ def load_limits(model, dofmap) -> LoadLimits:
                                  "it, must stay within that too"))
     for b in model.bodies:
         E = float(b.material.E)
-        size = float(np.ptp(b.mesh.nodes, axis=0).max()) if b.mesh.n_nodes > 1 else 0.0
         h = _shortest_side(b)
         if b.is_continuum:
             k = E * b.thickness
@@ -102,6 +122,7 @@ def load_limits(model, dofmap) -> LoadLimits:
                                      "must stay within that too"))
             stiff.append((k, b.name, "E t"))
         else:
+            size = float(np.ptp(b.mesh.nodes, axis=0).max()) if b.mesh.n_nodes > 1 else 0.0
             if size <= 0:
                 continue
             k, how = E * b.area / size, "E A / L"
