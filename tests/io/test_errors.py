@@ -124,8 +124,10 @@ def test_selection_by_an_unknown_group():
 
 def test_selection_with_two_forms():
     m = message(edit('nodes = "bottom"\n[[loads]]', 'nodes = { x = 0.0, y = 0.0 }\n[[loads]]'))
-    assert m == ("model.toml: supports[0].nodes: a node selection by coordinates: give exactly "
-                 "one of x, y, segment, box, near (got x, y)")
+    assert m == ("model.toml: supports[0].nodes: a node selection: give exactly one of "
+                 "group, x, y, segment, box, near, all, any (got x, y); to combine forms "
+                 "write all = [...] (in every one), any = [...] (in any) or add within = "
+                 "... or except = ...")
 
 
 def test_near_is_not_an_edge_selection():
