@@ -185,7 +185,7 @@ def _print_state(result: ContactResult, units: dict) -> None:
 def _print_reactions(result: ContactResult, units: dict) -> None:
     """The reactions block: one line per support and rigid base, their resultant and
     where it acts, the applied loads and the balance (:mod:`contactlcp.contact.reactions`)."""
-    from contactlcp.contact.reactions import RIGID_BASE, reactions
+    from contactlcp.contact.reactions import RIGID_BASE, reactions, short_name
 
     rec = reactions(result)
     if rec is None:
@@ -204,12 +204,21 @@ def _print_reactions(result: ContactResult, units: dict) -> None:
     for g in groups:
         name = g["name"] if g["kind"] != RIGID_BASE else f"rigid base {g['name']!r}"
         moment = f", M {g['M']:.6g}" if g["rotational"] else ""
+        shared = ""
+        if g["shared"]:    # one computation for every output: contact.reactions
+            shared = (f"; {_n(g['shared'], 'node')} shared with "
+                      f"{', '.join(short_name(rec, j) for j in g['shared_with'])}, "
+                      "a DOF both hold counted there")
         print(f"    {name}: Rx {g['Rx']:.6g}, Ry {g['Ry']:.6g}{moment}, "
-              f"M_O {g['M_origin']:.6g}{at(g)}")
+              f"M_O {g['M_origin']:.6g}{at(g)}{shared}")
     t, f = rec["resultant"], rec["loads"]
     print(f"    total: Rx {t['Rx']:.6g}, Ry {t['Ry']:.6g}, M_O {t['M_origin']:.6g}{at(t)}")
+    gap = rec["gap_couple"]["M_origin"]
+    if gap:
+        print(f"    gap couple: M_O {gap:.6g} (the pairs across an initial gap, g0 x_t)")
     print(f"    applied loads: Fx {f['Fx']:.6g}, Fy {f['Fy']:.6g}, M_O {f['M_origin']:.6g}; "
-          f"Σ reactions + Σ loads = 0 to {rec['equilibrium']:.1e} (relative)")
+          f"Σ reactions + Σ loads{' + gap couple' if gap else ''} = 0 to "
+          f"{rec['equilibrium']:.1e} (relative)")
 
 
 def _factors_line(stage) -> str:

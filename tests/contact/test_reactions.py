@@ -62,8 +62,8 @@ def test_simply_supported_beam_on_a_support_and_a_rigid_base(tmp_path):
 
     results.write_all(res, tmp_path, {"force": "N", "length": "m"})
     header, rows = read_csv(tmp_path / "reactions.csv")
-    assert header == ["group", "kind", "body", "nodes", "Rx [N]", "Ry [N]", "M [N*m]",
-                      "M_origin [N*m]", "x [m]", "y [m]"]
+    assert header == ["group", "kind", "body", "nodes", "held DOFs", "shared nodes", "Rx [N]",
+                      "Ry [N]", "M [N*m]", "M_origin [N*m]", "x [m]", "y [m]"]
     assert [r[0] for r in rows] == ["supports[0] (nodes 'start' of body 'beam', uv)", "base",
                                     "total"]
     ry = column(tmp_path / "reactions.csv", "Ry [N]")

@@ -289,24 +289,32 @@ def reaction_columns(units: dict | None = None) -> list[str]:
     """Headers of ``reactions.csv``."""
     u = units_of(units)
     L, F = u["length"], u["force"]
-    return ["group", "kind", "body", "nodes", f"Rx{label(F)}", f"Ry{label(F)}",
+    return ["group", "kind", "body", "nodes", "held DOFs", "shared nodes", f"Rx{label(F)}",
+            f"Ry{label(F)}",
             f"M{moment_label(F, L)}", f"M_origin{moment_label(F, L)}", f"x{label(L)}",
             f"y{label(L)}"]
 
 
 def write_reactions_csv(result, path, units: dict | None = None) -> Path:
     """One row per reaction group (:func:`contactlcp.contact.reactions.reactions`: every
-    support, and every interface on a rigid base), then ``total``: their resultant.
-    ``M`` the nodal moment reactions (frames), ``M_origin`` the moment about the
-    origin, ``x``, ``y`` the point of action (empty for a couple)."""
+    support, and every interface on a rigid base), then ``total``: their resultant, the
+    sum of the rows above. ``nodes`` the group's nodes, ``held DOFs`` the supported DOFs
+    whose reactions the row holds (empty for a rigid base), ``shared nodes`` how many of
+    its nodes an earlier row has too: a DOF two supports hold is counted once, in the
+    first of them (the total's ``nodes`` are the distinct ones, Σ nodes − Σ shared
+    nodes; its held DOFs every supported DOF). ``M`` the nodal moment reactions
+    (frames), ``M_origin`` the moment about the origin, ``x``, ``y`` the point of
+    action (empty for a couple). Round-off is 0
+    (:data:`contactlcp.contact.reactions.ROUND_OFF`)."""
     rec = reaction_groups(result)
     rows = []
     if rec is not None:
         keys = ("Rx", "Ry", "M", "M_origin", "x", "y")
         for g in rec["groups"]:
-            rows.append([g["name"], g["kind"], g["body"], g["nodes"], *(g[k] for k in keys)])
+            rows.append([g["name"], g["kind"], g["body"], g["nodes"], g["dofs"], g["shared"],
+                         *(g[k] for k in keys)])
         t = rec["resultant"]
-        rows.append(["total", "resultant", "", sum(g["nodes"] for g in rec["groups"]),
+        rows.append(["total", "resultant", "", t["nodes"], t["dofs"], None,
                      *(t[k] for k in keys)])
     return _write_csv(path, reaction_columns(of_result(result, units)), rows)
 
@@ -542,7 +550,7 @@ def write_all(result, out_dir, units: dict | None = None, figures=None,
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     steps = []
-    if result.table is not None:
+    if result.table is not None and result.pairs.m:    # (a linear model has no pairs)
         steps.append(lambda d: write_contact_csv(result, d / "contact.csv", units))
         steps.append(lambda d: write_interfaces_csv(result, d / "interfaces.csv", units))
     if result.solution is not None:

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from contactlcp import __version__
 from contactlcp.algorithms import ALGORITHMS
+from contactlcp.contact.reactions import reactions
 from contactlcp.io.units import units_of
 from contactlcp.reporting import state
 from contactlcp.reporting.model import case_resultants, model_section
@@ -109,7 +110,7 @@ def result_document(result, ctx: Context) -> str:
         _header(ctx, "Contact analysis"),
         state.verdict(result.status, result.message, rows),
         state.warnings_section(result.warnings, result.notes),
-        model_section(system, result.pairs, ctx.interfaces, result.solution, system.case,
+        model_section(system, result.pairs, ctx.interfaces, reactions(result), system.case,
                       ctx.units),
         state.run_section(_algorithm_text(result), result.timings, result.memory,
                           ctx.seconds),
@@ -255,7 +256,7 @@ def history_document(history, ctx: Context) -> str:
         system = state.internals(final).basic.system
         factors = last.factors_end if last is not None else system.case
         res = case_resultants(system)
-        parts += [model_section(system, final.pairs, ctx.interfaces, final.solution,
+        parts += [model_section(system, final.pairs, ctx.interfaces, reactions(final),
                                 factors, ctx.units),
                   _stages_section(history, ctx),
                   state.run_section("The load history is followed event by event along "

@@ -13,8 +13,8 @@ import numpy as np
 
 from contactlcp import fem
 from contactlcp.contact.interface import COULOMB, FRICTIONLESS, ROUGH, TRESCA
-from contactlcp.errors import ModelError
-from contactlcp.reporting.page import Cell, Html, facts, num, section, table
+from contactlcp.contact.reactions import SHARED_RULE, SUPPORT, short_name
+from contactlcp.reporting.page import Cell, Html, esc, facts, num, section, table
 
 __all__ = ["case_resultants", "model_section"]
 
@@ -111,19 +111,45 @@ def _interface_rows(pairs, interfaces):
                _law(int(pairs.kind[j]), float(pairs.friction[j]), None), "–", int(sel.size))
 
 
-def _support_reaction(solution, model, support) -> tuple[float | None, float | None]:
-    """``(ΣRx, ΣRy)`` at the nodes of a support, in the components it holds (None
-    without a solution, or when the support's nodes cannot be read)."""
-    if solution is None:
-        return None, None
-    try:
-        ids = model.body(support.body).node_ids(support.nodes)
-    except ModelError:
-        return None, None
-    r = solution.node_reactions(support.body, "uv")[ids]
-    rx = float(r[:, 0].sum()) if "u" in support.dofs else 0.0
-    ry = float(r[:, 1].sum()) if "v" in support.dofs else 0.0
-    return rx, ry
+def _supports_part(model, reactions, F: str, L: str) -> list:
+    """The Supports table: every support with the reactions of the DOFs it holds, then
+    their sum (the reactions of :func:`contactlcp.contact.reactions.reactions`, where a
+    DOF two supports hold is counted once, as in the console and reactions.csv), and
+    the sentence that says how shared nodes are counted."""
+    groups = [g for g in (reactions or {}).get("groups", ()) if g["kind"] == SUPPORT]
+    if reactions is not None and len(groups) != len(model.supports):
+        groups = []                                   # cannot happen: say nothing wrong
+    moment = any(g["rotational"] for g in groups)
+    rows = []
+    for k, s in enumerate(model.supports):
+        g = groups[k] if groups else None
+        rows.append([s.body, _nodes(s.nodes), s.dofs, _support_value(s.value),
+                     s.case or "–", *((g["Rx"], g["Ry"]) if g else (None, None)),
+                     *((g["M"] if g["rotational"] else None,) if moment else ())])
+    if groups:
+        t = reactions["supports"]
+        rows.append([Cell("all supports", "info"), "", "", "", "", t["Rx"], t["Ry"],
+                     *((t["M"],) if moment else ())])
+    head = ["body", "nodes", "holds", "value", "case",
+            Cell(f"reaction Rx [{F}]" if F else "reaction Rx", "n"),
+            Cell(f"reaction Ry [{F}]" if F else "reaction Ry", "n")]
+    if moment:
+        head.append(Cell(f"reaction M [{F}·{L}]" if F else "reaction M", "n"))
+    parts = [table(head, rows)]
+    if groups:
+        def row(k: int) -> str:        # a support as its row shows it
+            s = model.supports[k]
+            return f"{_nodes(s.nodes)} of {s.body} ({short_name(reactions, k)})"
+
+        shared = [f"{row(k)} shares {_n(g['shared'], 'node')} with "
+                  + ", ".join(row(j) if j < len(groups) else short_name(reactions, j)
+                              for j in g["shared_with"])
+                  for k, g in enumerate(groups) if g["shared"]]
+        parts.append(Html(f"<p class=\"meta\">Reactions of the DOFs each support holds; "
+                          f"{esc(SHARED_RULE)}"
+                          + (f": {esc('; '.join(shared))}." if shared
+                             else " (no node is shared here).") + "</p>"))
+    return parts
 
 
 def _support_value(value) -> str:
@@ -135,11 +161,12 @@ def _support_value(value) -> str:
     return f"prescribed {_intensity(value)}"
 
 
-def model_section(system, pairs, interfaces=None, solution=None, factors=None,
+def model_section(system, pairs, interfaces=None, reactions=None, factors=None,
                   units=None, heading: str = "Model") -> Html:
     """The model: its size, bodies, materials, load cases (each load, the factor it
-    carries in ``factors`` and its resultant), supports (with their reactions from
-    ``solution``) and interfaces (friction law and pair count)."""
+    carries in ``factors`` and its resultant), supports (with their reactions:
+    ``reactions`` the record of :func:`contactlcp.contact.reactions.reactions`, None
+    without a solution) and interfaces (friction law and pair count)."""
     u = units or {"force": "", "length": ""}
     F, L = u.get("force", ""), u.get("length", "")
     model, dofs = system.model, system.dofs
@@ -198,15 +225,8 @@ def model_section(system, pairs, interfaces=None, solution=None, factors=None,
                            caption="Load resultants, moments about the origin"))
 
     parts.append(Html("<h3>Supports</h3>"))
-    rows = []
-    for s in model.supports:
-        rx, ry = _support_reaction(solution, model, s)
-        rows.append([s.body, _nodes(s.nodes), s.dofs, _support_value(s.value),
-                     s.case or "–", rx, ry])
-    if rows:
-        parts.append(table(["body", "nodes", "holds", "value", "case",
-                            Cell(f"reaction Rx [{F}]" if F else "reaction Rx", "n"),
-                            Cell(f"reaction Ry [{F}]" if F else "reaction Ry", "n")], rows))
+    if model.supports:
+        parts += _supports_part(model, reactions, F, L)
     else:
         parts.append(Html("<p>No supports: the model is held by its contacts alone.</p>"))
 

@@ -14,8 +14,8 @@ import io
 
 import numpy as np
 
-from contactlcp import fem
 from contactlcp.analysis import CHECK_LIMITS
+from contactlcp.contact.reactions import RIGID_BASE, reactions
 from contactlcp.contact.resultants import interface_resultants
 from contactlcp.contact.sanity import largest_displacement
 from contactlcp.reporting.page import Cell, Html, esc, facts, items, num, section, table
@@ -85,28 +85,33 @@ def checks_section(result, ident: str = "checks", heading: str = "Checks") -> Ht
 def resultants_section(result, factors=None, case_resultants=None, units=None,
                        ident: str = "resultants",
                        heading: str = "Resultants and reactions") -> Html:
-    """The resultant ``(Fx, Fy, M)`` of the applied loads, of the support reactions
-    and of the contact forces on every interface's side A, and their sum over the
-    whole model (loads + reactions: zero in equilibrium; the contact forces are
-    internal and cancel)."""
+    """The resultant ``(Fx, Fy, M)`` of the applied loads, of the support reactions,
+    of every rigid base's reaction and of the gap couple (pairs across an initial gap),
+    and their sum over the whole model (zero in equilibrium; the contact forces between
+    bodies are internal and cancel): :func:`contactlcp.contact.reactions.reactions`,
+    the one computation the console and reactions.csv show too. ``factors`` and
+    ``case_resultants`` are not needed (the loads are those of the solved system)."""
     units = units or {}
-    sol = result.solution
-    if sol is None:
+    rec = reactions(result)
+    if rec is None:
         return Html("")
-    dofs = sol.dofs
+    sol = result.solution
     F, L = units.get("force", ""), units.get("length", "")
-    if case_resultants is not None and factors is not None:
-        loads = sum((factors.get(c, 0.0) * r for c, r in case_resultants.items()),
-                    np.zeros(3))
-    else:
-        loads = fem.resultant(dofs, sol.system.f)
-    reactions = sol.resultant()
-    rows = [["applied loads", *loads], ["support reactions", *reactions],
-            [Cell("loads + reactions", "info"), *(loads + reactions)]]
+    f, sup = rec["loads"], rec["supports"]
+    rows = [["applied loads", f["Fx"], f["Fy"], f["M_origin"]],
+            ["support reactions", sup["Rx"], sup["Ry"], sup["M_origin"]]]
+    rows += [[f"rigid base '{g['name']}'", g["Rx"], g["Ry"], g["M_origin"]]
+             for g in rec["groups"] if g["kind"] == RIGID_BASE]
+    if rec["gap_couple"]["M_origin"]:
+        rows.append(["gap couple (pairs across an initial gap, g0 x_t)", 0.0, 0.0,
+                     rec["gap_couple"]["M_origin"]])
+    b = rec["balance"]
+    rows.append([Cell("loads + reactions", "info"), b["Fx"], b["Fy"], b["M_origin"]])
     head = ["", Cell("Fx" + (f" [{F}]" if F else ""), "n"),
             Cell("Fy" + (f" [{F}]" if F else ""), "n"),
             Cell("M" + (f" [{F}·{L}]" if F else ""), "n")]
-    parts = [table(head, rows, caption="Moments about the origin")]
+    parts = [table(head, rows, caption="Moments about the origin; the last row is the sum "
+                   "of those above (zero in equilibrium, round-off written as 0)")]
     big = largest_displacement(sol)
     if big is not None:
         parts.append(f"Largest displacement |u| = {num(big['value'], '.4e')}"
