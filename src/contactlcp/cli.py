@@ -357,16 +357,80 @@ def _interface_line(iface) -> str:
     return f"    {iface.name!r}: body {iface.body_a!r} on {other}, {law}"
 
 
+def _given(value, per: str) -> str:
+    """A load intensity as the user gave it: ``2.4e+06``, ``[1, 3]``, ``per edge``,
+    ``q(x, y)``."""
+    if callable(value):
+        return "q(x, y)"
+    v = np.asarray(value, dtype=float)
+    if v.ndim == 0:
+        return f"{float(v):g}"
+    if v.shape == (2,) and per != "node":
+        return f"[{v[0]:g}, {v[1]:g}]"
+    return f"per {per}"
+
+
+def _load_what(row, b) -> str:
+    """What a load is, with the numbers a hand check needs: ``edge load on body 'ring':
+    pressure 2.4e+06 on 6 edges, loaded length 0.522934, thickness 0.02``."""
+    from contactlcp import fem
+    load, body = row.load, f"body {b.name!r}"
+    if isinstance(load, fem.NodalLoad):
+        given = ", ".join(f"{k} {_given(getattr(load, k), 'node')}" for k in ("fx", "fy", "m")
+                          if np.any(np.asarray(getattr(load, k), dtype=float) != 0))
+        return f"nodal load on {body}: {given or 'zero'} at {_n(row.count, 'node')}"
+    if isinstance(load, fem.EdgeLoad):
+        given = " and ".join(f"{k} {_given(getattr(load, k), 'edge')}"
+                             for k in ("pressure", "shear")
+                             if callable(getattr(load, k))
+                             or np.any(np.asarray(getattr(load, k), dtype=float) != 0))
+        return (f"edge load on {body}: {given or 'zero'} on {_n(row.count, 'edge')}, loaded "
+                f"length {row.size:.6g}, thickness {b.thickness:g}")
+    if isinstance(load, fem.Gravity):
+        g = np.asarray(load.g, dtype=float)
+        what = (f"area {row.size:.6g} ({_n(row.count, 'element')}), thickness "
+                f"{b.thickness:g}" if b.is_continuum else
+                f"section area {b.area:g}, length {row.size:.6g} "
+                f"({_n(row.count, 'element')})")
+        return (f"gravity on {body}: g ({g[0]:g}, {g[1]:g}), density "
+                f"{b.material.density or 0:g}, {what}")
+    given = ", ".join(f"{k} {_given(getattr(load, k), 'element')}" for k in ("qx", "qy")
+                      if callable(getattr(load, k))
+                      or np.any(np.asarray(getattr(load, k), dtype=float) != 0))
+    return (f"beam load on {body}: {given or 'zero'} ({load.axes} axes) on "
+            f"{_n(row.count, 'element')}, length {row.size:.6g}")
+
+
+def _load_lines(rows, model) -> list[str]:
+    """Two lines per load: what it is, then its resultant, its nominal value and their
+    ratio (values below 1e-12 of the load's size shown as 0)."""
+    lines = []
+    for row in rows:
+        force = max(row.gross, float(np.abs(row.resultant[:2]).max()),
+                    float(np.abs(row.nominal[:2]).max()))
+        moment = max(row.gross_moment, abs(float(row.resultant[2])),
+                     abs(float(row.nominal[2])))
+
+        def fmt(v):
+            return "  ".join(f"{k} {(0.0 if abs(x) <= 1e-12 * scale else x): .6g}"
+                             for k, x, scale in zip(("Fx", "Fy", "M"), v,
+                                                    (force, force, moment)))
+        ratio = row.ratio
+        lines.append(f"    case {row.case!r}, load {row.index + 1}: "
+                     f"{_load_what(row, model.body(row.body))}")
+        lines.append(f"      resultant {fmt(row.resultant)}   nominal {fmt(row.nominal)}   "
+                     f"ratio {ratio:.6g}" if np.isfinite(ratio) else
+                     f"      resultant {fmt(row.resultant)}   nominal {fmt(row.nominal)}   "
+                     "ratio – (the nominal value is zero)")
+    return lines
+
+
 def cmd_check(args: argparse.Namespace) -> int:
     """Validate a model file and describe it: everything up to the LCP is done (assembly,
     pairs, the factorization of the basic system and the contact stiffness matrix), so a
     model that passes can be solved; nothing is pivoted."""
     mf = _load(args.model)
     cm, model = mf.contact_model, mf.model
-    if not cm.interfaces:
-        print(f"error: {mf.source}: interfaces: the model has no contact interface; add "
-              "one ([[interfaces]])", file=sys.stderr)
-        return EXIT_BAD_INPUT
     t0 = time.perf_counter()
     prepared = mf.prepare()                     # names the file in a ModelError
     n_stages = 0
@@ -415,13 +479,20 @@ def cmd_check(args: argparse.Namespace) -> int:
                       f"{iface.body_b!r} (local node (x, y)): {shown}{more}")
             else:
                 print("      side B: every node matched")
-    print("  load resultants (" + (f"{units['force']}; moment about the origin, "
-                                    f"{units['force']}·{units['length']}"
-                                    if units["force"] and units["length"] else
-                                    "consistent units; moment about the origin") + "):")
+    in_units = (f"{units['force']}; moment about the origin, {units['force']}·{units['length']}"
+                if units["force"] and units["length"] else
+                "consistent units; moment about the origin")
+    print(f"  load resultants ({in_units}):")
     for name, (fx, fy, mz) in prepared.load_resultants().items():
         label = "solved combination" if name == "combination" else f"case {name!r}"
         print(f"    {label:<24} Fx {fx: .6g}  Fy {fy: .6g}  M {mz: .6g}")
+    from contactlcp.fem.nominal import load_resultants
+    rows = load_resultants(model, dofs)
+    if rows:
+        print(f"  each load at factor 1, its resultant beside its nominal value by hand "
+              f"({in_units}):")
+        for line in _load_lines(rows, model):
+            print(line)
     print(f"  basic system factorized and contact stiffness computed "
           f"({_n(prepared.basic.n_links, 'link')}) in {_fmt_seconds(seconds)}")
     if n_stages:
