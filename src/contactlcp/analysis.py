@@ -21,7 +21,7 @@ from contactlcp.contact.events import Event, events
 from contactlcp.contact.formulation import ContactLCP, contact_lcp
 from contactlcp.contact.mechanism import Mechanism, mechanism
 from contactlcp.contact.pairs import Interface, Pairs, build_pairs, without_fixed_pairs
-from contactlcp.contact.recovery import PairTable, recover
+from contactlcp.contact.recovery import LINEAR_CHECKS, PairTable, recover
 from contactlcp.contact.sanity import model_warnings, not_finite, result_warnings
 from contactlcp.contact.stiffness import BasicSystem, basic_system
 from contactlcp.errors import ModelError
@@ -53,10 +53,13 @@ CHECK_LIMITS = {
 }
 
 
-def failing_checks(checks: dict[str, float]) -> list[str]:
+def failing_checks(checks: dict[str, float], pairs=None) -> list[str]:
     """The checks of :data:`CHECK_LIMITS` that ``checks`` does not pass: above their
-    limit, not a number (a check that overflowed is no pass), or missing."""
-    return [k for k, v in CHECK_LIMITS.items() if not (k in checks and checks[k] <= v)]
+    limit, not a number (a check that overflowed is no pass), or missing. A model
+    without contact pairs (``pairs.m == 0``: a linear model) needs only the checks of
+    its equilibrium (:data:`~contactlcp.contact.recovery.LINEAR_CHECKS`)."""
+    need = (LINEAR_CHECKS if pairs is not None and pairs.m == 0 else CHECK_LIMITS)
+    return [k for k in need if not (k in checks and checks[k] <= CHECK_LIMITS[k])]
 
 
 @dataclass
@@ -157,7 +160,7 @@ class ContactResult:
     def checks_pass(self) -> bool:
         """Every check was computed and is within its limit (False without a solution:
         a check that was never made has not passed)."""
-        return self.table is not None and not failing_checks(self.checks)
+        return self.table is not None and not failing_checks(self.checks, self.pairs)
 
     @property
     def zones(self) -> dict[str, int]:
@@ -171,7 +174,7 @@ class ContactResult:
         if self.table is None:
             return "not checked"
         bad = [f"{k} {self.checks[k]:.1e} > {CHECK_LIMITS[k]:.0e}" if k in self.checks
-               else f"{k} missing" for k in failing_checks(self.checks)]
+               else f"{k} missing" for k in failing_checks(self.checks, self.pairs)]
         return (f"all {len(CHECK_LIMITS)} checks within their limits" if not bad
                 else "FAILED: " + ", ".join(bad))
 
@@ -353,6 +356,10 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
                          timings, all_pairs, memory, case, stages, monitor)
 
 
+#: the message of a model without contact pairs (solved as a linear model)
+LINEAR_MODEL = "no contact pairs: solved as a linear model"
+
+
 def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactResult:
     """One algorithm on a prepared model, its verdict as it stands."""
     timings, memory = dict(prep.timings), dict(prep.memory)
@@ -362,7 +369,12 @@ def _run(prep: PreparedModel, algorithm: str, max_steps, progress) -> ContactRes
     t2 = time.perf_counter()
     alg = registered(algorithm)
     with PeakMemory() as mem:
-        res = alg.run(lcp, max_steps=max_steps, progress=progress)
+        if len(lcp.q):
+            res = alg.run(lcp, max_steps=max_steps, progress=progress)
+        else:                  # no contact pair: the linear model, nothing to pivot
+            res = LCPResult(z=np.zeros(0), w=np.zeros(0), status=Status.SOLVED,
+                            message=LINEAR_MODEL, steps=0, residual=0.0,
+                            algorithm=algorithm)
     t3 = time.perf_counter()
     timings["lcp"], memory["lcp"] = t3 - t2, mem.peak_mb
     with PeakMemory() as mem:
@@ -387,11 +399,12 @@ def _verdict(out: ContactResult, res: LCPResult, alg) -> None:
         out.solution = fem.Solution(u, reactions, basic.system)
         counts = table.counts()
         out.message = (f"Solved in {res.steps} steps ({alg.description}): "
-                       f"{zones_phrase(counts)}.")
+                       f"{zones_phrase(counts)}." if pairs.m else
+                       "Solved as a linear model: the model has no contact interface.")
         if not out.checks_pass:
             # never a silent wrong answer: a solution that fails its checks is no solution
             bad = [f"{k} = {checks.get(k, float('nan')):.2e} > {CHECK_LIMITS[k]:.0e}"
-                   for k in failing_checks(checks)]
+                   for k in failing_checks(checks, pairs)]
             out.status = "failed"
             out.message = (f"The LCP path ended after {res.steps} steps, but the result fails "
                            f"its checks ({', '.join(bad)}): numerical trouble, not a "
@@ -408,9 +421,6 @@ def _verdict(out: ContactResult, res: LCPResult, alg) -> None:
     elif res.status == Status.RAY:
         mech = mechanism(basic, lcp, res.ray.z)
         out.status, out.mechanism = "mechanism", mech
-        names = ", ".join(pairs.describe(i) for i in mech.pairs[:6])
-        if mech.pairs.size > 6:
-            names += f" and {mech.pairs.size - 6} more"
         if alg.load_factor:
             where = f" at load factor {res.load_factor:.4g}"
             if res.load_factor == 0.0:
@@ -420,7 +430,7 @@ def _verdict(out: ContactResult, res: LCPResult, alg) -> None:
             where = (f" (the {alg.parameter} could not be reduced below "
                      f"{alg.symbol} = {res.parameter:.4g})")
         out.message = (f"The loads cannot be carried through the contacts{where}: "
-                       f"{mech.description}; pairs involved: {names or 'none'}.")
+                       f"{mech.description}; {mechanism_pairs(mech, pairs)}.")
     elif res.status == Status.RETURNED:
         out.status = "failed"
         out.message = (f"The path turned back to {alg.parameter} 0 (no continuation to full "

@@ -503,6 +503,9 @@ def cmd_check(args: argparse.Namespace) -> int:
     for warning in prepared.warnings:
         print(f"  warning: {warning}")
     _check_study(args.model)
+    if not cm.interfaces:
+        print("  no contact interface: solve treats it as a linear model (the same "
+              "outputs and checks, no contact)")
     print("the model is valid and ready to solve (not solved)")
     return EXIT_SOLVED
 

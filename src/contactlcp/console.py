@@ -12,6 +12,7 @@ import sys
 import numpy as np
 
 from contactlcp.analysis import CHECK_LIMITS, ContactResult, zones_phrase
+from contactlcp.contact.resultants import CORNER, END
 from contactlcp.contact.resultants import interface_resultants as interface_summary
 from contactlcp.contact.sanity import largest_displacement
 from contactlcp.io import results as result_files
@@ -37,7 +38,7 @@ def _print_checks(result: ContactResult) -> None:
             mark = "ok" if value <= limit else "FAILED"
             print(f"    {key:<20} {value:.2e}  {limit:.0e}  {mark}")
     residual = getattr(result.internals.lcp_result, "residual", None)
-    if residual is not None:
+    if residual is not None and result.pairs.m:    # a linear model has no LCP
         print(f"  LCP residual max |min(z, w)| {residual:.2e}: absolute, in the LCP's own "
               "scaled unknowns (the relative measure is complementarity above)")
 
@@ -86,7 +87,52 @@ def _print_extremes(result: ContactResult, stress: str = "", scale: float = 1.0,
         e = ext.get(key)
         if e is not None:
             print(f"  largest {name:<22} {_e4s(factor * e['value'], unit)} at "
-                  f"{result.pairs.describe(e['pair'])}")
+                  f"{result.pairs.describe(e['pair'])}{_singular(e, unit, factor)}")
+
+
+#: where a contact stress is singular, in words (contact.resultants.stress_place)
+PLACE_WORDS = {END: "at an end of the interface", CORNER: "at a corner of side A"}
+
+
+def _singular(e: dict, unit: str, factor: float) -> str:
+    """``, at an end of the interface: a singular value …; mean over the closed length
+    …``: what the largest σn is beside the interface's mean (nothing for τ)."""
+    out = ""
+    if e.get("place") in PLACE_WORDS:
+        out += (f", {PLACE_WORDS[e['place']]}: a singular value (it grows as the mesh is "
+                "refined)")
+    if e.get("mean") is not None:
+        out += f"; mean over the closed length {_e4(factor * e['mean'], unit)}"
+    return out
+
+
+def _foundation_line(r: dict, L: str, stress: str, scale: float) -> str | None:
+    """What an engineer checks on a foundation (contact.resultants): the width B, the
+    eccentricity against B/6, the rigid-footing pressures, the factor of safety against
+    sliding; None where none applies."""
+    parts = []
+    if r["e_limit"] is not None:
+        e, lim = r["eccentricity"], r["e_limit"]
+        parts.append(f"foundation: B {_g4(r['width'], L)} (thickness "
+                     f"{_g4(r['thickness'], L)})")
+        q = lambda v: _g4(scale * v, stress)                       # noqa: E731
+        at = r["q_max_at"]
+        where = f" at ({at[0]:.4g}, {at[1]:.4g})" if at is not None else ""
+        ecc = f"e {_g4p(e, L)}" if e else "e 0 (N at the centre)"
+        if r["middle_third"]:
+            parts.append(f"{ecc} within B/6 = {_g4(lim, L)} (the middle third); "
+                         f"rigid-footing pressures q_max {q(r['q_max'])}{where}, "
+                         f"q_min {q(r['q_min'])}")
+        elif r["q_max"] is not None:
+            parts.append(f"{ecc} outside B/6 = {_g4(lim, L)}: on a rigid footing "
+                         f"the far edge lifts, q_max {q(r['q_max'])}{where} over a contact "
+                         f"length {_g4(r['contact_length'], L)}, q_min 0")
+        else:
+            parts.append(f"{ecc} beyond B/2: the resultant lies outside the base "
+                         "(a rigid footing overturns)")
+    if r["sliding_fs"] is not None:
+        parts.append(f"sliding: FS = f ΣN / |ΣT| = {r['sliding_fs']:.4g}")
+    return "      " + "; ".join(parts) if parts else None
 
 
 def _print_result(result: ContactResult, seconds: float) -> None:
@@ -129,8 +175,9 @@ def _print_solve(mf, result: ContactResult, seconds: float, units: dict) -> None
           f"{_n(result.pairs.m, 'contact pair')} on "
           f"{_n(len(result.pairs.names), 'interface')}; units: {_units_line(units)}")
     phases = ", ".join(f"{k} {v:.3f}" for k, v in result.timings.items())
-    print(f"algorithm '{result.algorithm}': {result.status} in {_n(result.steps, 'step')}, "
-          f"{_fmt_seconds(seconds)} ({phases} s)")
+    how = (f"algorithm '{result.algorithm}': {result.status} in {_n(result.steps, 'step')}"
+           if result.pairs.m else f"linear model (no contact): {result.status}")
+    print(f"{how}, {_fmt_seconds(seconds)} ({phases} s)")
     memory = _memory_line(result.memory)
     if memory:
         print(f"  {memory}")
@@ -163,7 +210,8 @@ def _print_state(result: ContactResult, units: dict) -> None:
         print(f"  largest displacement |u| {_e4(big['value'], units['length'])} at node "
               f"{big['node']} of body {big['body']!r} ({big['x']:.4g}, {big['y']:.4g}): "
               f"ux {big['ux']:.4e}, uy {big['uy']:.4e}; model size {big['model_size']:.4g}")
-    print(f"  zones: {zones_phrase(result.table.counts())}")
+    if result.pairs.m:
+        print(f"  zones: {zones_phrase(result.table.counts())}")
     L, F = units["length"], units["force"]
     for r in interface_summary(result):
         counts = {k: r[k] for k in ("stick", "slip", "closed", "open")}
@@ -179,6 +227,9 @@ def _print_state(result: ContactResult, units: dict) -> None:
         if r["mobilised"] is not None:
             line += f"; friction mobilised {100 * r['mobilised']:.1f} %"
         print(line)
+        found = _foundation_line(r, L, stress, scale)
+        if found:
+            print(found)
     _print_reactions(result, units)
 
 

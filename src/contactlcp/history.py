@@ -201,7 +201,7 @@ def _state(evo: Evolution, parts: LoadParts, factors, status_text: str, steps: i
     out.solution = fem.Solution(u, reactions, basic.system)
     if not out.checks_pass:
         bad = [f"{k} = {checks.get(k, float('nan')):.2e} > {CHECK_LIMITS[k]:.0e}"
-               for k in failing_checks(checks)]
+               for k in failing_checks(checks, pairs)]
         out.status = "failed"
         out.message = (f"{status_text} But the state fails its checks ({', '.join(bad)}): "
                        "numerical trouble, not a solution.")
@@ -285,8 +285,8 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
             res = StageResult(stage, i, "solved", "", start, factors, rec, steps=steps)
             res.curve = {"parameter": np.array(curve_t), "displacement": np.array(curve_u),
                          "factors": {c: np.array(v) for c, v in curve_f.items()},
-                         "normal": dict(zip(pairs.names, np.array(curve_n).reshape(-1, len(pairs.names)).T)),
-                         "tangential": dict(zip(pairs.names, np.array(curve_tt).reshape(-1, len(pairs.names)).T))}
+                         "normal": _per_interface(curve_n, pairs.names),
+                         "tangential": _per_interface(curve_tt, pairs.names)}
             if end_state.status == "end":
                 if stage.open_ended:
                     res.status = "no_limit"
@@ -351,7 +351,7 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
                     res.message = res.result.message
                 elif res.status == "mechanism":
                     bad = [f"{k} = {res.result.checks.get(k, float('nan')):.1e}"
-                           for k in failing_checks(res.result.checks)]
+                           for k in failing_checks(res.result.checks, res.result.pairs)]
                     res.message += (f" The state at that load fails its checks ({', '.join(bad)}):"
                                     " near a mechanism the state is ill-conditioned, so its "
                                     "forces are approximate (the load factor comes from the path, not from this state).")
@@ -407,6 +407,14 @@ def _beyond(evo: Evolution, start: dict, rates: dict, t: float) -> str | None:
         return (f"the problem just beyond it (t = {t + dt:.6g}) has a solution (Lemke's "
                 "method from the current references)")
     return None
+
+
+def _per_interface(curve: list, names) -> dict[str, np.ndarray]:
+    """``{interface: its curve}`` from rows of one value per interface (none for a
+    linear model)."""
+    if not names:
+        return {}
+    return dict(zip(names, np.array(curve).reshape(-1, len(names)).T))
 
 
 def _evolution(parts: LoadParts, max_steps: int | None = None) -> Evolution:

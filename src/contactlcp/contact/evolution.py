@@ -158,7 +158,10 @@ class Evolution:
         self._tangential_of_pair = np.full(m, -1)
         self._tangential_of_pair[self.tan] = np.arange(mt)
         self._b = _reserve_rows(pairs)[1]
-        self.basis = self._start_basis()
+        # no pairs (a linear model): no basis, and nothing changes along a stage
+        self.basis = self._start_basis() if n else None
+        if not n:
+            self._beta = self._rho = np.zeros(0)
         self.open = lcp.pairs.g0 > self._tol_z()
 
     # ------------------------------------------------------------------ the LCP data
@@ -177,7 +180,7 @@ class Evolution:
             self.scale[n:] = big / self._scale_M
 
     def _tol_z(self) -> float:
-        return ZERO * self.scale[self.n]
+        return ZERO * self.scale[self.n] if self.n else 0.0
 
     def q_of(self, factors: dict[str, float]) -> np.ndarray:
         """The constant term for ``factors`` and the current references."""
@@ -225,6 +228,8 @@ class Evolution:
         of either sign)."""
         n = self.n
         z = np.zeros(n)
+        if not n:
+            return z
         var = self.basis.basis
         isz = var >= n
         z[var[isz] - n] = beta[isz]
@@ -236,6 +241,8 @@ class Evolution:
         reserve rows' factor of ``x_t``): O(n), no product with ``R``."""
         n, m, mt = self.n, self.m, self.mt
         w = np.zeros(n)
+        if not n:
+            return np.zeros(0), np.zeros(0)
         var = self.basis.basis
         isw = var < n
         w[var[isw]] = beta[isw]
@@ -397,6 +404,9 @@ class Evolution:
                 if self._exchange([n + off + int(kk)], [int(row[off + int(kk)])]):
                     break
             else:
+                q, freed = self._free_by_resticking(int(kk), beta, q)
+                if freed:
+                    continue
                 self._beta, self._rho = beta, rho
                 return ("failed", f"the free tangential motion of open pair "
                                   f"{self.lcp.pairs.describe(int(self.tan[kk]))} cannot be "
@@ -409,6 +419,39 @@ class Evolution:
             changes.append(Change(t, int(i), int(before[i]), int(after[i])))
         self._beta, self._rho = beta, rho
         return None, q
+
+    def _free_by_resticking(self, kk: int, beta: np.ndarray, q: np.ndarray):
+        """Make the free tangential motion of the open pair ``kk`` basic where the single
+        exchange with its reserve is singular: the pair's tangential link was the last
+        one holding a body whose other pairs all slip (a column about to lift off, its
+        middle pair open and its edges slipping outward). One slipping pair of that
+        body sticks instead (its slip so far into its reference: the state does not
+        change; the next event decides whether it slips on), by the block exchange
+        ``z_t(kk) ↔ z_slip(j)``, ``w_reserve(j) ↔ w_t(kk)``. Returns ``(q, done)``."""
+        n, m, mt = self.n, self.m, self.mt
+        var = self.basis.basis
+        free = self._free_positions()
+        slipping = np.flatnonzero((var >= n + m) & ~free)
+        if not slipping.size:
+            return q, False
+        old, kept = var.copy(), (self.s_ref.copy(), self.slipped.copy())
+        for off in (m, m + mt):
+            v = n + off + kk
+            d = self.basis.direction(v)
+            ds = np.abs(d) * (self.scale[v] / self.scale[self.basis.basis])
+            for p in slipping[np.argsort(-ds[slipping])]:
+                if not ds[p] > SINGULAR:
+                    break
+                leaving = int(self.basis.basis[p])
+                q_new = self._restick(np.array([p]), self._values(q), q)
+                self._values(q_new)
+                if (self._exchange([v], [int(p)])
+                        and self._exchange([leaving - n], [int(self.basis.row_of[off + kk])])):
+                    return q_new, True
+                self.basis.reset(old)
+                self.s_ref, self.slipped = kept[0].copy(), kept[1].copy()
+        self._values(q)
+        return q, False
 
     def _restick(self, positions: np.ndarray, beta: np.ndarray, q: np.ndarray) -> np.ndarray:
         """Move the slip of the slip variables at ``positions`` into their pairs'
@@ -551,6 +594,13 @@ class Evolution:
         included). The state at the end is the evolution's state."""
         n = self.n
         self.factors = dict(start)
+        if n == 0:                    # a linear model: the stage ends where it is going
+            self.factors = {c: start.get(c, 0.0) + t_end * rates.get(c, 0.0)
+                            for c in set(start) | set(rates)}
+            if on_event is not None:
+                on_event(0.0, [])
+                on_event(t_end, [])
+            return StageEnd("end", t_end, self.events)
         q0 = self.q_of(start)
         dq = self.rate_of(rates)
         t = 0.0

@@ -91,6 +91,15 @@ class Pairs:
         return Pairs(**fields, names=self.names, unmatched_b=self.unmatched_b,
                      warnings=self.warnings)
 
+    @classmethod
+    def empty(cls) -> "Pairs":
+        """No pairs: a model without contact interfaces (solved as a linear model)."""
+        i, f = np.zeros(0, np.int64), np.zeros(0)
+        return cls(node_a=i, node_b=i.copy(), normal=np.zeros((0, 2)),
+                   tangent=np.zeros((0, 2)), g0=f, kind=i.copy(), friction=f.copy(),
+                   limit=f.copy(), length=f.copy(), thickness=f.copy(), interface=i.copy(),
+                   local_a=i.copy(), coords=np.zeros((0, 2)), names=(), unmatched_b={})
+
     def describe(self, i: int) -> str:
         x, y = self.coords[i]
         return f"pair {i} ({self.names[self.interface[i]]}, x = {x:.4g}, y = {y:.4g})"
@@ -544,9 +553,8 @@ def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_ne
 
 def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
     """Contact pairs of all interfaces, matched node to node (see :class:`Interface`)."""
-    if not interfaces:
-        raise ModelError("the model has no contact interface; add one (Interface) or solve "
-                         "it as a linear model")
+    if not interfaces:          # a linear model: solved with the same outputs and checks
+        return Pairs.empty()
     names = [i.name for i in interfaces]
     if len(set(names)) != len(names):
         raise ModelError(f"interface names must be unique, got {names}")
@@ -636,7 +644,7 @@ def without_fixed_pairs(pairs: Pairs, system) -> tuple[Pairs, list[str]]:
               "(the other is supported), on which its normal and friction links would "
               "both act; the support carries the tangential force there"
               for i in np.flatnonzero(lose & one_way)]
-    if normal_fixed.all():
+    if normal_fixed.size and normal_fixed.all():
         raise ModelError("every contact pair joins two supported nodes; nothing can change "
                          "in contact (check the supports and the interface sides)")
     if lose.any():

@@ -120,6 +120,10 @@ class PairTable:
                        since_reference=floor(self.since_reference, d_floor, everywhere))
 
 
+#: the checks of a model without contact pairs (a linear model)
+LINEAR_CHECKS = ("nodal residual", "equilibrium", "body equilibrium")
+
+
 def least_free_motion(basic: BasicSystem, held: np.ndarray, u: np.ndarray,
                       gap: np.ndarray) -> tuple[np.ndarray, tuple]:
     """``(u, motions)``: the displacement ``u`` (all DOFs) with the rigid motions that the
@@ -329,5 +333,7 @@ def recover(basic: BasicSystem, lcp: ContactLCP, z: np.ndarray, residual: float,
 
     checks = _all_checks(CheckInput(system, pairs, table, reactions, contact, x, x_field,
                                     z[:m], scales, u, u_def))
+    if m == 0:                 # a linear model: the checks of contact have nothing to check
+        checks = {k: v for k, v in checks.items() if k in LINEAR_CHECKS}
     return table, u, reactions, checks
 

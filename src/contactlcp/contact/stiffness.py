@@ -351,6 +351,11 @@ def _saddle_failure(system: LinearSystem, pairs: Pairs, B) -> str:
                 return (f"the system is a mechanism: the model has no support at all and no "
                         f"rigid base, so {names} {move} freely ({words}). Add supports "
                         "([[supports]], e.g. the base of the lowest body fixed in u and v)")
+            if pairs.m == 0:          # a linear model: nothing but supports holds it
+                return (f"the system is a mechanism: {names} {move} freely ({words}): the "
+                        "model has no contact interface and its supports do not hold "
+                        f"{'it' if len(who) == 1 else 'them'}. Add supports, or the "
+                        "contact interface that carries it ([[interfaces]])")
             return (f"the system is a mechanism: {names} {move} freely ({words}) even "
                     "with every contact link closed. Add supports that hold it, or friction "
                     "on its contact (a frictionless contact has no tangential link)")
@@ -449,7 +454,7 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
         raise ValueError(f"route {engine!r}: expected 'pardiso', 'superlu' or 'solves'")
     if engine == "pardiso" and not has_pardiso():
         raise ModelError("route 'pardiso' needs MKL's runtime: pip install mkl")
-    if engine != "solves":
+    if engine != "solves" and pairs.m:     # no pairs (a linear model): no Schur block
         piv = link_coordinates(pairs, dofmap, free, modes.kept, K.diagonal()[free])
         if piv is not None:
             H = sp.hstack([Bf[:, modes.kept], V], format="csr")
@@ -474,6 +479,8 @@ def basic_system(system: LinearSystem, pairs: Pairs, route: str | None = None) -
 def _check_size(pairs: Pairs) -> None:
     """The dense matrices of all pairs (``R``, the LCP's) must fit in memory."""
     m, mt = pairs.m, pairs.tangential.size
+    if m == 0:
+        return
     count = np.bincount(pairs.interface, minlength=len(pairs.names))
     each = ", ".join(f"{name!r}: {int(k):,}" for name, k in zip(pairs.names, count))
     big = int(np.argmax(count)) if count.size else 0

@@ -198,14 +198,14 @@ def write_history_all(history, out_dir, units: dict | None = None, figures=None,
     out.mkdir(parents=True, exist_ok=True)
     final = history.final
     steps = [lambda d: write_history_csv(history, d / HISTORY_CSV, units)]
-    if final is not None and final.table is not None:
+    if final is not None and final.table is not None and final.pairs.m:
         steps.append(lambda d: write_contact_csv(final, d / "contact.csv", units))
         steps.append(lambda d: write_interfaces_csv(final, d / "interfaces.csv", units))
     if final is not None and final.solution is not None:
         steps += solution_steps(final, units)
     if all_stages:
         for s in history.stages:
-            if s.result is not None and s.result.table is not None:
+            if s.result is not None and s.result.table is not None and s.result.pairs.m:
                 steps.append(lambda d, s=s: write_contact_csv(
                     s.result, d / stage_contact_name(s.index + 1), units))
     if figures is not None:

@@ -426,8 +426,9 @@ def state_figures(result, stress_unit=None, units: dict | None = None,
     stresses = bool(np.isfinite(result.table.sigma_n).any())
     out = ([("contact_stress", contact_stress_figure(result, stress_unit=stress_unit,
                                                      units=units))] if stresses else [])
-    out += [("contact_zones", contact_zones_figure(result, stress_unit=stress_unit,
-                                                  units=units))]
+    if result.pairs is not None and result.pairs.m:     # a linear model has no zones
+        out += [("contact_zones", contact_zones_figure(result, stress_unit=stress_unit,
+                                                      units=units))]
     if any(b.is_continuum for b in result.solution.system.model.bodies):
         out.append(("stress_contour", stress_contour_figure(
             result, component, stress_unit=stress_unit, units=units)))
