@@ -398,7 +398,9 @@ def test_large_tables_are_cut_with_a_sentence(block):
     from contactlcp.reporting import state
     _, res = block
     text = state.interfaces_section(res, {}, max_rows=4)
-    assert text.count("<tr>") == 1 + 1 + 1 + 4     # two heads, one interface, 4 pairs
+    # the resultants and the foundation checks (a head and a row each), the pairs' head
+    # and 4 pairs
+    assert text.count("<tr>") == 2 + 2 + 1 + 4
     assert "The first 4 of 9 pairs along the interface" in text
     rows = state.events_table(res.events, [("event", lambda e: e.text)], max_rows=3)
     assert "".join(rows).count("<tr>") == 1 + 3

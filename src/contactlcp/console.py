@@ -12,7 +12,7 @@ import sys
 import numpy as np
 
 from contactlcp.analysis import CHECK_LIMITS, ContactResult, zones_phrase
-from contactlcp.contact.resultants import CORNER, END
+from contactlcp.contact.resultants import PLACE_WORDS, SINGULAR
 from contactlcp.contact.resultants import interface_resultants as interface_summary
 from contactlcp.contact.sanity import largest_displacement
 from contactlcp.io import results as result_files
@@ -90,17 +90,12 @@ def _print_extremes(result: ContactResult, stress: str = "", scale: float = 1.0,
                   f"{result.pairs.describe(e['pair'])}{_singular(e, unit, factor)}")
 
 
-#: where a contact stress is singular, in words (contact.resultants.stress_place)
-PLACE_WORDS = {END: "at an end of the interface", CORNER: "at a corner of side A"}
-
-
 def _singular(e: dict, unit: str, factor: float) -> str:
     """``, at an end of the interface: a singular value …; mean over the closed length
     …``: what the largest σn is beside the interface's mean (nothing for τ)."""
     out = ""
     if e.get("place") in PLACE_WORDS:
-        out += (f", {PLACE_WORDS[e['place']]}: a singular value (it grows as the mesh is "
-                "refined)")
+        out += f", {PLACE_WORDS[e['place']]}: {SINGULAR}"
     if e.get("mean") is not None:
         out += f"; mean over the closed length {_e4(factor * e['mean'], unit)}"
     return out

@@ -33,7 +33,7 @@ import numpy as np
 
 from contactlcp import fem
 from contactlcp.contact.reactions import reactions as reaction_groups
-from contactlcp.contact.resultants import interface_resultants
+from contactlcp.contact.resultants import interface_resultants, stress_place
 from contactlcp.contact.sanity import largest_displacement
 from contactlcp.errors import ModelError
 from contactlcp.io.units import label, units_of
@@ -153,17 +153,27 @@ def write_contact_csv(result, path, units: dict | None = None) -> Path:
 
 def write_interfaces_csv(result, path, units: dict | None = None) -> Path:
     """One row per interface (:func:`~contactlcp.contact.resultants.interface_resultants`):
-    pairs and zones, closed length, ΣN, ΣT, the point of the normal resultant, its
-    eccentricity from the interface's centre and the mobilised friction."""
+    pairs and zones (``closed (frictionless)``: frictionless pairs in contact; a pair
+    with friction in contact sticks or slips), closed length, ΣN, ΣT, the point of the
+    normal resultant, its eccentricity from the interface's centre, the mobilised
+    friction; then what an engineer checks on a foundation: the mean σn over the closed
+    length, the width B (side A along t), the thickness, B/6, whether the resultant is in
+    the middle third (1 or 0), the rigid-footing pressures q_max and q_min over their
+    contact length, the factor of safety against sliding f ΣN / |ΣT| (empty where a
+    value does not apply)."""
     u = units_of(of_result(result, units))
-    L, F = u["length"], u["force"]
-    head = ["interface", "pairs", "stick", "slip", "closed", "open", f"closed length{label(L)}",
-            f"sum N{label(F)}", f"sum T{label(F)}", f"x_N{label(L)}", f"y_N{label(L)}",
-            f"eccentricity{label(L)}", "mobilised friction"]
+    L, F, S = u["length"], u["force"], u["stress"]
+    head = ["interface", "pairs", "stick", "slip", "closed (frictionless)", "open",
+            f"closed length{label(L)}", f"sum N{label(F)}", f"sum T{label(F)}",
+            f"x_N{label(L)}", f"y_N{label(L)}", f"eccentricity{label(L)}",
+            "mobilised friction", f"mean sigma_n{label(S)}", f"B{label(L)}",
+            f"thickness{label(L)}", f"B/6{label(L)}", "middle third", f"q_max{label(S)}",
+            f"q_min{label(S)}", f"contact length{label(L)}", "FS sliding"]
     keys = ["name", "pairs", "stick", "slip", "closed", "open", "closed_length", "N", "T", "x", "y",
-            "eccentricity", "mobilised"]
-    rows = ([("" if r[k] is None else r[k]) for k in keys]
-            for r in interface_resultants(result))
+            "eccentricity", "mobilised", "mean_sigma_n", "width", "thickness", "e_limit",
+            "middle_third", "q_max", "q_min", "contact_length", "sliding_fs"]
+    cell = lambda v: "" if v is None else int(v) if isinstance(v, bool) else v  # noqa: E731
+    rows = ([cell(r[k]) for k in keys] for r in interface_resultants(result))
     return _write_csv(path, head, rows)
 
 
@@ -374,7 +384,10 @@ def summary(result, units: dict | None = None, **extra) -> dict:
 def extremes(result) -> dict:
     """The largest ``|σn|``, ``|τ|``, ``|x_n|`` and ``|x_t|`` of a result with a pair
     table: ``{"sigma_n": {"value", "pair", "interface", "x", "y"}, "tau": …, "x_n": …,
-    "x_t": …}`` (a stress is NaN at a point contact, e.g. a support point of a beam: it
+    "x_t": …}``; ``sigma_n`` also has ``place`` (``"end"``: at an end of its interface,
+    ``"corner"``: at a corner of side A, where the value is singular and grows as the
+    mesh is refined; None elsewhere) and ``mean`` (ΣN of its interface over the closed
+    length × thickness) (a stress is NaN at a point contact, e.g. a support point of a beam: it
     is a force; a key is left out where every
     value is NaN, and ``tau`` where every interface is frictionless: it has no shear)."""
     t, pairs = result.table.reported(), result.pairs
@@ -387,6 +400,11 @@ def extremes(result) -> dict:
             ext[key] = {"value": float(getattr(t, key)[i]), "pair": i,
                         "interface": pairs.names[pairs.interface[i]],
                         "x": float(pairs.coords[i, 0]), "y": float(pairs.coords[i, 1])}
+    if "sigma_n" in ext:      # at an end or a corner it is singular: say so, with the mean
+        i = ext["sigma_n"]["pair"]
+        ext["sigma_n"]["place"] = stress_place(result, i)
+        ext["sigma_n"]["mean"] = interface_resultants(result)[int(pairs.interface[i])][
+            "mean_sigma_n"]
     return ext
 
 

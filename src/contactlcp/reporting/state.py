@@ -16,7 +16,8 @@ import numpy as np
 
 from contactlcp.analysis import CHECK_LIMITS
 from contactlcp.contact.reactions import RIGID_BASE, reactions
-from contactlcp.contact.resultants import interface_resultants
+from contactlcp.contact.resultants import (PLACE_WORDS, SINGULAR, interface_resultants,
+                                           stress_place)
 from contactlcp.contact.sanity import largest_displacement
 from contactlcp.reporting.page import Cell, Html, esc, facts, items, num, section, table
 
@@ -135,15 +136,56 @@ def _shown_stress(result, units, stress_unit):
 def _extremes(result, units, fu) -> list[str]:
     out = []
     t, p = result.table, result.pairs
+    recs = interface_resultants(result)
     for name, values in (("normal stress σn", t.sigma_n), ("shear stress τ", t.tau)):
         a = np.abs(np.asarray(values, float))
         if not np.isfinite(a).any():
             continue
         i = int(np.nanargmax(a))
         unit = f" {fu.unit('stress')}" if fu.stress else ""
-        out.append(f"Largest {name}: {num(fu.stress_values(values[i]), '.4e')}{unit} at "
-                   f"{p.describe(i)}.")
+        text = (f"Largest {name}: {num(fu.stress_values(values[i]), '.4e')}{unit} at "
+                f"{p.describe(i)}")
+        if values is t.sigma_n:
+            place = stress_place(result, i)
+            if place in PLACE_WORDS:
+                text += f", {PLACE_WORDS[place]}: {SINGULAR}"
+            mean = recs[int(p.interface[i])]["mean_sigma_n"]
+            if mean is not None:
+                text += (f"; mean over the closed length "
+                         f"{num(fu.stress_values(mean), '.4e')}{unit}")
+        out.append(text + ".")
     return out
+
+
+def _foundation_table(recs, L: str, S: str, fu) -> list:
+    """What an engineer checks on a foundation, per interface where it applies
+    (:func:`~contactlcp.contact.resultants.interface_resultants`): B, the thickness,
+    the eccentricity against B/6, the rigid-footing pressures, the factor of safety
+    against sliding, the mean σn over the closed length."""
+    rows = []
+    for r in recs:
+        if r["e_limit"] is None and r["sliding_fs"] is None:
+            continue
+        q = lambda v: None if v is None else fu.stress_values(v)      # noqa: E731
+        third = (None if r["middle_third"] is None else
+                 "yes" if r["middle_third"] else "no")
+        rows.append([r["name"], r["width"] if r["e_limit"] is not None else None,
+                     r["thickness"], r["eccentricity"] if r["e_limit"] is not None else None,
+                     r["e_limit"], third, q(r["q_max"]), q(r["q_min"]), r["contact_length"],
+                     Cell(r["sliding_fs"], "n", ".4g"), q(r["mean_sigma_n"])])
+    if not rows:
+        return []
+    head = ["interface", Cell(f"B{L}", "n"), Cell(f"thickness{L}", "n"),
+            Cell(f"e{L}", "n"), Cell(f"B/6{L}", "n"), "middle third",
+            Cell(f"q_max{S}", "n"), Cell(f"q_min{S}", "n"), Cell(f"contact length{L}", "n"),
+            Cell("FS sliding", "n"), Cell(f"mean σn{S}", "n")]
+    return [table(head, rows, cls="foundation", caption="Foundation checks"),
+            Html("<p class=\"meta\">B: the width of side A along t; e: the eccentricity of "
+                 "ΣN, in the middle third when |e| ≤ B/6; q_max, q_min: the pressures under "
+                 "a rigid footing, N / (B t) (1 ± 6e / B) per the thickness t, beyond the "
+                 "middle third 2N / (3 t (B/2 − |e|)) over a contact length 3 (B/2 − |e|); "
+                 "FS sliding: f ΣN / |ΣT| (Coulomb); mean σn: ΣN over the closed length "
+                 "times t. Beside the computed distribution, not instead of it.</p>")]
 
 
 def interfaces_section(result, units=None, ident: str = "interfaces",
@@ -162,19 +204,23 @@ def interfaces_section(result, units=None, ident: str = "interfaces",
     fu = _shown_stress(result, units, stress_unit)
     S = f" [{fu.unit('stress')}]" if fu.stress else ""
     recs = interface_resultants(result)
-    rows = [[r["name"], r["pairs"], r["stick"], r["slip"], r["open"], r["closed_length"],
-             r["N"], r["T"], r["x"], r["y"], r["eccentricity"],
+    rows = [[r["name"], r["pairs"], r["stick"], r["slip"], r["closed"], r["open"],
+             r["closed_length"], r["N"], r["T"], r["x"], r["y"], r["eccentricity"],
              Cell("–" if r["mobilised"] is None else f"{100 * r['mobilised']:.1f} %", "n")]
             for r in recs]
     parts = [table(["interface", Cell("pairs", "n"), Cell("stick", "n"), Cell("slip", "n"),
-                    Cell("open", "n"), Cell(f"closed length{L}", "n"), Cell(f"ΣN{F}", "n"),
+                    Cell("closed (frictionless)", "n"), Cell("open", "n"),
+                    Cell(f"closed length{L}", "n"), Cell(f"ΣN{F}", "n"),
                     Cell(f"ΣT{F}", "n"), Cell(f"x of N{L}", "n"), Cell(f"y of N{L}", "n"),
                     Cell(f"eccentricity{L}", "n"), Cell("friction mobilised", "n")], rows,
                    cls="resultants"),
              Html("<p class=\"meta\">ΣN: the sum of the normal forces (&gt; 0 compression); "
-                  "ΣT: of the tangential forces on side A along t; N acts at the "
+                  "ΣT: of the tangential forces on side A along t; closed (frictionless): "
+                  "the frictionless pairs in contact (a pair with friction in contact "
+                  "sticks or slips); N acts at the "
                   "x_n-weighted mean of the pair positions, its eccentricity measured from "
                   "the interface's centre along t; friction mobilised |ΣT| / (f ΣN).</p>")]
+    parts += _foundation_table(recs, L, S, fu)
     parts += _extremes(result, units, fu)
     t, p = result.table, result.pairs
     for k, name in enumerate(p.names):
