@@ -750,8 +750,10 @@ def _stack(ch, B: _Builder, family: str, small: bool, params: dict):
             t["a"] = {"body": A, "nodes": {"y": face_p0[1]}}
         elif sel_a == "box" and theta == 0.0:
             tol = 1e-6 * heights[i]
-            t["a"] = {"body": A, "nodes": {"box": [-math.inf, math.inf, face_p0[1] - tol,
-                                                   face_p0[1] + tol]}}
+            box = {"box": [-math.inf, math.inf, face_p0[1] - tol, face_p0[1] + tol]}
+            # every other interface: the same nodes as a composed selection (no draw)
+            t["a"] = {"body": A, "nodes": box if i % 2 == 0 else
+                      {"group": "bottom", "within": box}}
         else:
             t["a"] = {"body": A, "nodes": "bottom"}
         normal = n_n
@@ -760,7 +762,8 @@ def _stack(ch, B: _Builder, family: str, small: bool, params: dict):
             if ch.boolean(f"side b segment {i}", 0.3):
                 q0 = at(lefts[i], bottoms[i - 1] + heights[i - 1])
                 q1 = at(lefts[i] + widths[i], bottoms[i - 1] + heights[i - 1])
-                t["b"] = {"body": Bn, "nodes": {"segment": [list(q0), list(q1)]}}
+                seg = {"segment": [list(q0), list(q1)]}
+                t["b"] = {"body": Bn, "nodes": seg if i % 2 == 0 else {"all": ["top", seg]}}
             else:
                 t["b"] = {"body": Bn, "nodes": "top"}
             if ch.boolean(f"explicit normal {i}", 0.25):
