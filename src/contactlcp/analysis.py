@@ -332,6 +332,7 @@ def prepare(model: ContactModel | fem.Model, interfaces: Sequence[Interface] | N
         system = fem.assemble(fem_model, case)
         all_pairs = build_pairs(fem_model, system.dofs, interfaces)
         pairs, notes = without_fixed_pairs(all_pairs, system)
+        notes = list(all_pairs.side_notes) + notes
     t1 = time.perf_counter()
     timings["assembly"], memory["assembly"] = t1 - t0, mem.peak_mb
     with PeakMemory() as mem:

@@ -29,7 +29,11 @@ def test_the_contact_carries_the_weight_and_the_crown_load(result):
     load_y = float(system.f[system.dofs.node_dofs[pipe, 1]].sum())       # gravity + 60 kN
     W = 2500 * 9.81 * np.pi * (0.5 ** 2 - 0.42 ** 2)
     assert -load_y == pytest.approx(W + 60e3, rel=2e-3)                   # the polygon's area
-    assert result.table.x_n.sum() == pytest.approx(-load_y, rel=1e-9)
+    # the contact forces' vertical resultant (the normals are the pipe's: the bedding,
+    # the coarser side, carries the multipliers)
+    pairs, table = result.pairs, result.table
+    up = table.x_n * pairs.normal[:, 1] + table.x_t * pairs.tangent[:, 1]
+    assert abs(up.sum()) == pytest.approx(-load_y, rel=1e-9)
     # a contact zone of several pairs around the lowest point, symmetric to the mesh's
     closed = result.table.state != "open"
     x = result.pairs.coords[closed, 0]

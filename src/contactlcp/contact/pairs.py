@@ -15,7 +15,7 @@ Sign conventions (method.md section 2, used everywhere in ContactLCP):
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -65,6 +65,11 @@ class Pairs:
     #: None where every pair faces one node (``node_b``) or a rigid base
     b_nodes: np.ndarray | None = None
     b_weights: np.ndarray | None = None
+    #: the body whose nodes carry the contact pressures of each mortar interface (side A
+    #: as given, or side B where that is the coarser: :data:`SWAP_RATIO`)
+    multipliers: dict[str, str] | None = None
+    #: notes on the tool's choices of sides (a mortar interface's multipliers on side B)
+    side_notes: tuple[str, ...] = ()
 
     def b_side(self) -> tuple[np.ndarray, np.ndarray]:
         """``(nodes, weights)`` (``m × k``) of side B of every pair: ``node_b`` with weight
@@ -89,7 +94,8 @@ class Pairs:
         if self.b_nodes is not None:
             fields["b_nodes"], fields["b_weights"] = self.b_nodes[keep], self.b_weights[keep]
         return Pairs(**fields, names=self.names, unmatched_b=self.unmatched_b,
-                     warnings=self.warnings)
+                     warnings=self.warnings, multipliers=self.multipliers,
+                     side_notes=self.side_notes)
 
     @classmethod
     def empty(cls) -> "Pairs":
@@ -194,8 +200,10 @@ def _gaps_given(iface: Interface, xa: np.ndarray) -> np.ndarray | None:
     return g
 
 
-def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
-    """Pairs of one interface as a dict of arrays."""
+def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float,
+                     trim: bool = False):
+    """Pairs of one interface as a dict of arrays (``trim``: a mortar side A's nodes
+    that meet no segment of side B raise :class:`_Trim`, not a ModelError)."""
     check_interface(iface)
     if iface.tresca is not None and not (np.isfinite(iface.tresca) and iface.tresca >= 0):
         raise ModelError(f"interface {iface.name!r}: tresca = {iface.tresca!r}; expected a "
@@ -306,7 +314,7 @@ def _interface_pairs(model, dofmap, iface: Interface, index: int, size: float):
         if method != "node-to-node":
             _check_weighted_size(iface, method, A, xa, B, xb)
             w = _weighted_side(iface, method, A, la, xa, B, lb, xb, eb, nb_dir[cand[:, 0]],
-                               user_n, size)
+                               user_n, size, trim)
             n, g_w, weighted, trib_w, used_b = w
             g = _gaps_given(iface, xa)
             if g is None:
@@ -497,7 +505,7 @@ def _check_weighted_size(iface: Interface, method: str, A, xa, B, xb) -> None:
 
 
 def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_near, user_n,
-                   size: float):
+                   size: float, trim: bool = False):
     """Side B as weighted nodes for every node of side A (mortar or node to segment):
     ``(normal, gap, (b_local, b_weights), tributary, used_b)``; a ModelError where a node
     of side A meets no segment of side B."""
@@ -531,6 +539,8 @@ def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_ne
         keep, b_loc, b_w, g, trib = w.keep, w.b_nodes, w.b_weights, w.gap, None
     if keep.size != la.size:
         miss = np.setdiff1d(np.arange(la.size), keep)
+        if trim and method == "mortar" and keep.size:
+            raise _Trim(la[keep])
         if method == "mortar" and A.is_continuum:
             _on_side_a_surface(iface, A, la, miss, pos_a)
         bad = la[miss]
@@ -539,6 +549,17 @@ def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_ne
             f"no segment of side B (body {B.name!r}) along the normal ({method}): local "
             f"nodes {bad[:20].tolist()}{' …' if bad.size > 20 else ''}; widen side B, or "
             "leave those nodes out of side A")
+    if method == "mortar" and np.any(g < -1e-9 * size):
+        # a mortar gap is weighted by the dual functions, which are negative over part of
+        # each segment: a coarse side A on a finely meshed convex side B gets a weighted
+        # gap slightly below 0 where the bodies touch (-4.9e-7 m at the contact point of
+        # a steel roller on an aluminium block, A at a/h 10 on B at 22); only a node
+        # whose own gap is negative is inside body B (then say so below), the weighted
+        # gap is otherwise 0 there (the LCP starts from open gaps)
+        own = segment_projection(xa[keep], n[keep], xb, pos_b, shape_b=shape_b)
+        pointwise = np.full(keep.size, np.inf)
+        pointwise[own.keep] = own.gap
+        g = np.where(pointwise < -1e-9 * size, g, np.maximum(g, 0.0))
     if np.any(g < -1e-9 * size):
         i = int(np.argmin(g))
         raise ModelError(
@@ -551,6 +572,88 @@ def _weighted_side(iface: Interface, method: str, A, la, xa, B, lb, xb, eb, n_ne
     return n, g, (b_loc, b_w), trib, used_b
 
 
+class _Trim(Exception):
+    """The nodes of a mortar side A (local ids) that meet side B: the others are left out
+    of a side A the tool chose (:func:`_multiplier_side`)."""
+
+    def __init__(self, nodes):
+        super().__init__("trim side A")
+        self.nodes = np.asarray(nodes)
+
+
+#: a mortar interface between two continua carries its contact pressures (the LCP's
+#: unknowns, the multipliers) on the coarser side where side A's nodes are spaced this
+#: many times closer than side B's at the contact (method.md §3, "Non-matching
+#: interfaces"). Multipliers on the finer side overconstrain it: the fine surface is made
+#: to follow the coarse side's piecewise-linear trace, and the pressure oscillates with
+#: the coarse side's period. Measured on a steel roller (R 50 mm) on an aluminium block,
+#: P = 35 kN/mm, node pressure over |x| < 0.8a against Hertz, one side 2.2 times finer:
+#: multipliers on the finer side -5.4 .. +5.5 % (a/h 10 on the coarse side) and -2.9 ..
+#: +2.8 % (a/h 20); on the coarser side -0.8 .. -0.03 % and -0.3 .. +0.05 %.
+SWAP_RATIO = 1.2
+
+
+def _spacing(x: np.ndarray) -> np.ndarray:
+    """The distance from each node of a side to its nearest neighbour on the side."""
+    if len(x) < 2:
+        return np.full(len(x), np.inf)
+    return cKDTree(x).query(x, k=2)[0][:, 1]
+
+
+def _multiplier_side(model, iface: Interface) -> tuple[Interface, float] | None:
+    """``(swapped, ratio)`` where the mortar interface ``iface`` between two continua
+    should carry its multipliers on side B, the coarser one at the contact: ``ratio`` is
+    the median over the closest quarter of side A's nodes (by the given gap, else the
+    distance to side B) of side B's node spacing over side A's there. None where side
+    A is kept (no coarser B, a frame or a rigid base, a gap given per node of side A)."""
+    if iface.body_b is None or iface.nodes_b is None:
+        return None
+    A, B = model.body(iface.body_a), model.body(iface.body_b)
+    if not (A.is_continuum and B.is_continuum):
+        return None
+    g = iface.gap
+    if g is not None and not callable(g) and np.ndim(g) != 0:
+        return None                  # one gap per node of side A: it cannot move to B
+    la = np.unique(A.node_ids(iface.nodes_a))
+    lb = np.unique(B.node_ids(iface.nodes_b))
+    if la.size < 3 or lb.size < 3:
+        return None
+    xa, xb = A.mesh.nodes[la], B.mesh.nodes[lb]
+    dist, near_b = cKDTree(xb).query(xa)
+    if callable(g):
+        dist = np.asarray(g(xa[:, 0], xa[:, 1]), float) * np.ones(len(xa))
+    k = max(3, len(xa) // 4)
+    close = np.argsort(dist, kind="stable")[:k]
+    ratio = float(np.median(_spacing(xb)[near_b[close]] / _spacing(xa)[close]))
+    if not ratio > SWAP_RATIO:
+        return None
+    n = None if iface.normal is None else tuple(-float(c) for c in iface.normal)
+    swapped = replace(iface, body_a=iface.body_b, nodes_a=iface.nodes_b,
+                      body_b=iface.body_a, nodes_b=iface.nodes_a, normal=n)
+    return swapped, ratio
+
+
+def _swapped_pairs(model, dofmap, iface: Interface, k: int, size: float, swap):
+    """The pairs of ``iface`` with its multipliers on side B (``swap`` from
+    :func:`_multiplier_side`): side B's nodes that meet side A are the contactors, the
+    others are side B's unmatched nodes; a note says so."""
+    swapped, ratio = swap
+    B = model.body(swapped.body_a)
+    given = np.unique(B.node_ids(swapped.nodes_a))
+    try:
+        p, _ = _interface_pairs(model, dofmap, swapped, k, size, trim=True)
+        used = given
+    except _Trim as t:
+        used = t.nodes
+        p, _ = _interface_pairs(model, dofmap, replace(swapped, nodes_a=used), k, size)
+    note = (f"interface {iface.name!r} (mortar): the contact pressures are carried by side "
+            f"B (body {iface.body_b!r}, its nodes the pairs' side A), whose nodes at the "
+            f"contact are {ratio:.2g} times as far apart as side A's (body "
+            f"{iface.body_a!r}): multipliers on the finer side would oscillate (method.md "
+            "§3)")
+    return p, np.setdiff1d(given, used), note
+
+
 def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
     """Contact pairs of all interfaces, matched node to node (see :class:`Interface`)."""
     if not interfaces:          # a linear model: solved with the same outputs and checks
@@ -561,8 +664,16 @@ def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
     coords = dofmap.coords
     size = float(np.ptp(coords, axis=0).max()) if len(coords) else 1.0
     parts, unmatched, warnings = [], {}, []
+    multipliers, notes = {}, []
     for k, iface in enumerate(interfaces):
         p, un = _interface_pairs(model, dofmap, iface, k, size)
+        swap = _multiplier_side(model, iface) if "b_nodes" in p and iface.method in (
+            "mortar", "auto") else None
+        if swap is not None:
+            p, un, note = _swapped_pairs(model, dofmap, iface, k, size, swap)
+            notes.append(note)
+        if "b_nodes" in p and iface.method != "node-to-segment":
+            multipliers[iface.name] = iface.body_b if swap is not None else iface.body_a
         warnings += p.pop("warnings")
         parts.append(p)
         unmatched[iface.name] = un
@@ -587,7 +698,8 @@ def build_pairs(model, dofmap, interfaces: Sequence[Interface]) -> Pairs:
         body, local = dofmap.owner(g)
         raise ModelError(f"node {local} of body {body!r} is in two contact pairs as side A; "
                          "a node can be the contactor of one pair only")
-    return Pairs(**cat, names=tuple(names), unmatched_b=unmatched, warnings=tuple(warnings))
+    return Pairs(**cat, names=tuple(names), unmatched_b=unmatched, warnings=tuple(warnings),
+                 multipliers=multipliers, side_notes=tuple(notes))
 
 
 def without_fixed_pairs(pairs: Pairs, system) -> tuple[Pairs, list[str]]:

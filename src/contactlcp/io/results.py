@@ -362,6 +362,8 @@ def summary(result, units: dict | None = None, **extra) -> dict:
             "fixed_dofs": int(len(system.fixed)), "pairs": int(pairs.m),
             "pairs_per_interface": {n: int(np.sum(pairs.interface == k))
                                     for k, n in enumerate(pairs.names)},
+            # the body whose nodes carry each mortar interface's contact pressures
+            "multipliers": dict(getattr(pairs, "multipliers", None) or {}),
         },
     })
     if result.table is not None:

@@ -223,6 +223,83 @@ def roller_on_block(n_roller: float, n_block: float, element: str = "q4i") -> Co
     return ContactModel(model, [iface])
 
 
+#: CGS-1 type roller (issue 21, item 2): a steel roller D 100 mm on an aluminium block,
+#: P = 35 kN/mm, plane strain, frictionless
+CGS = dict(R=0.05, P=3.5e7, E1=2.1e11, nu1=0.3, E2=7.0e10, nu2=0.33)
+
+
+def cgs_hertz() -> tuple[float, float]:
+    """(a, p0) of :data:`CGS`: 1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2."""
+    c = CGS
+    E_star = 1.0 / ((1 - c["nu1"] ** 2) / c["E1"] + (1 - c["nu2"] ** 2) / c["E2"])
+    return vm.hertz_closed_form(c["P"], c["R"], E_star)
+
+
+def cgs_roller(n_roller: float, n_block: float, roller_a: bool = True) -> ContactModel:
+    """:data:`CGS`: a half-disk roller (a/``n_roller`` within 1.5a of its lowest point,
+    growing by 1.2) pressed by P on its flat top onto a block 40a × 20a (a/``n_block``
+    within 1.5a, growing by 1.25), u = 0 on the roller's axis; side A the roller's arc
+    (``roller_a``) or the block's top under the roller (normal (0, ∓1) given)."""
+    c = CGS
+    a, _ = cgs_hertz()
+    R, L = c["R"], 20 * a
+    xp = vm._graded(a / n_block, 1.5 * a, L, 1.25)
+    model = fem.Model()
+    model.add(fem.continuum("block", grid(np.concatenate([-xp[:0:-1], xp]),
+                                          -vm._graded(a / n_block, 0.5 * a, L, 1.25)[::-1]),
+                            fem.Material(c["E2"], c["nu2"]), element="q4i", plane="strain"))
+    roller = fem.half_disk((0.0, R), R, n=24,
+                           refine=fem.Refine(a / n_roller, (0.0, 0.0), 1.2, 1.5 * a))
+    model.add(fem.continuum("roller", roller, fem.Material(c["E1"], c["nu1"]),
+                            element="q4i", plane="strain"))
+    model.fix("block", "bottom", "uv")
+    rb, bl = model.body("roller"), model.body("block")
+    model.fix("roller", np.flatnonzero(np.abs(rb.mesh.nodes[:, 0]) < 1e-12), "u")
+    model.add_load(fem.EdgeLoad("roller", "flat", pressure=c["P"] / (2 * R)))
+    arc = np.asarray(rb.node_ids("arc"))
+    top = np.asarray(bl.node_ids("top"))
+    if roller_a:       # side A within 0.6 R of the axis, side B all of the other surface
+        arc = arc[np.abs(rb.mesh.nodes[arc, 0]) <= 0.6 * R]
+        iface = Interface("contact", "roller", arc, "block", top, normal=(0.0, 1.0))
+    else:
+        top = top[np.abs(bl.mesh.nodes[top, 0]) <= 0.6 * R]
+        iface = Interface("contact", "block", top, "roller", arc, normal=(0.0, -1.0))
+    return ContactModel(model, [iface])
+
+
+def cgs_profile(res) -> tuple[float, float]:
+    """The node pressures' largest deviations below and above the smooth Hertz profile
+    over |x| < 0.8a, relative to p0."""
+    a, p0 = cgs_hertz()
+    x = res.pairs.coords[:, 0]
+    inner = np.abs(x) < 0.8 * a
+    dev = (res.table.sigma_n[inner] - p0 * np.sqrt(1 - (x[inner] / a) ** 2)) / p0
+    return float(dev.min()), float(dev.max())
+
+
+def case_mortar_sides() -> list[Row]:
+    case = "mortar_sides"
+    rows = []
+    for n in (10, 20):
+        for fine_roller in (True, False):
+            nr, nb = (2.2 * n, n) if fine_roller else (n, 2.2 * n)
+            for roller_a in (True, False):
+                label = (f"roller a/h {nr:g}, block {nb:g}, side A the "
+                         f"{'roller' if roller_a else 'block'}")
+                res = solve(cgs_roller(nr, nb, roller_a))
+                if res.status != "solved":
+                    rows.append(Row(case, f"{label}: solved", 1.0, 0.0, 0.0, res.message))
+                    continue
+                lo, hi = cgs_profile(res)
+                worst = lo if -lo > hi else hi
+                coarse = "roller" if not fine_roller else "block"
+                rows.append(Row(case, f"{label}: node pressure − Hertz over |x| < 0.8a, "
+                                "farthest / p0", 0.0, worst, 1e-2,
+                                f"multipliers on {res.pairs.multipliers.get('contact')} "
+                                f"(the coarser side: {coarse})"))
+    return rows
+
+
 def _hertz_rows(case: str, label: str, res, tol: float) -> list[Row]:
     E_star, P = vm.hertz_load()
     a, p0 = vm.hertz_closed_form(P, vm.HERTZ["R"], E_star)
@@ -266,4 +343,5 @@ MORTAR_CASES = {
     "mortar_matching": case_mortar_matching,
     "hertz_mortar": case_hertz_mortar,
     "three_plates_mortar": case_three_plates_mortar,
+    "mortar_sides": case_mortar_sides,
 }
