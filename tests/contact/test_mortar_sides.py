@@ -42,3 +42,12 @@ def test_the_pipe_examples_bedding_pressure_is_smooth():
     # no node-to-node alternation: was 0.94 / 5.06 / 2.75 MPa, now 1.38 .. 1.60 MPa
     assert np.all(np.abs(np.diff(inner, 2)) < 0.1 * s.max()), s
     assert res.pairs.multipliers == {"seat": "bedding"}
+
+
+def test_a_checkerboard_pressure_is_warned_with_its_remedy(monkeypatch):
+    import contactlcp.contact.pairs as pairs
+    monkeypatch.setattr(pairs, "SWAP_RATIO", np.inf)        # the user's sides kept as given
+    example = Path(__file__).resolve().parents[2] / "examples" / "pipe" / "pipe_on_bedding.toml"
+    res = load_model(example).solve()
+    said = [w for w in res.warnings if "alternates from node to node" in w]
+    assert len(said) == 1 and "Make the coarser side side A" in said[0], res.warnings

@@ -118,7 +118,7 @@ def result_warnings(result) -> list[str]:
     (typically E in MPa or GPa while the loads are in N, or a load in N given in kN)."""
     if result.solution is None:
         return []
-    out = free_motion_warnings(result)
+    out = free_motion_warnings(result) + checkerboard_warnings(result)
     big = largest_displacement(result.solution)
     if big is None or big["model_size"] <= 0:
         return out
@@ -130,6 +130,41 @@ def result_warnings(result) -> list[str]:
             f"the model size ({size:.4g}): small-displacement theory does not hold there. "
             "Check that Young's moduli, loads and lengths are in one consistent set of "
             "units (e.g. E in Pa with loads in N and lengths in m, not E in MPa)"]
+
+
+def checkerboard_warnings(result) -> list[str]:
+    """A warning per mortar interface whose contact pressure alternates node to node
+    inside the contact zone (issue 21, item 3: the pipe example's bedding read 0.9 / 5.1
+    / 2.8 MPa from node to node, refined a smooth 1.4 to 1.6 MPa): multipliers on a side
+    finer than the other one's trace, a discretisation artefact; the remedy named."""
+    table, pairs = getattr(result, "table", None), getattr(result, "pairs", None)
+    if table is None or pairs is None or pairs.b_nodes is None or not pairs.m:
+        return []
+    out = []
+    for k, name in enumerate(pairs.names):
+        sel = np.flatnonzero((pairs.interface == k) & (table.state != "open"))
+        if sel.size < 6:
+            continue
+        t = pairs.tangent[sel].mean(axis=0)
+        sel = sel[np.argsort(pairs.coords[sel] @ t)]
+        s = np.asarray(table.sigma_n, float)[sel]
+        if not np.all(np.isfinite(s)) or s.max() <= 0:
+            continue
+        d2 = np.diff(s, 2)
+        big = np.abs(d2) > 0.5 * s.max()
+        flips = big[1:] & big[:-1] & (np.sign(d2[1:]) != np.sign(d2[:-1]))
+        if flips.sum() < 2:
+            continue
+        i = int(np.argmax(np.abs(d2))) + 1
+        body = table.body_a[sel[i]] if hasattr(table, "body_a") else None
+        on = f" (body {body!r})" if body is not None else ""
+        out.append(f"interface {name!r}: the contact pressure alternates from node to node "
+                   f"({s[i - 1]:.4g} / {s[i]:.4g} / {s[i + 1]:.4g} around x = "
+                   f"{pairs.coords[sel[i], 0]:.4g}, y = {pairs.coords[sel[i], 1]:.4g}): a "
+                   f"checkerboard, the pressure of a side{on} finer than the other side's "
+                   "mesh, not the physical one. Make the coarser side side A (it carries the "
+                   "contact pressures), or refine the other side to the same spacing")
+    return out
 
 
 def free_motion_warnings(result) -> list[str]:
