@@ -19,7 +19,7 @@ import numpy as np
 from contactlcp import fem
 from contactlcp.contact.events import Event, events
 from contactlcp.contact.formulation import ContactLCP, contact_lcp
-from contactlcp.contact.mechanism import Mechanism, mechanism
+from contactlcp.contact.mechanism import Mechanism, mechanism, pairs_words
 from contactlcp.contact.pairs import Interface, Pairs, build_pairs, without_fixed_pairs
 from contactlcp.contact.recovery import LINEAR_CHECKS, PairTable, recover
 from contactlcp.contact.sanity import model_warnings, not_finite, result_warnings
@@ -431,7 +431,7 @@ def _verdict(out: ContactResult, res: LCPResult, alg) -> None:
             where = (f" (the {alg.parameter} could not be reduced below "
                      f"{alg.symbol} = {res.parameter:.4g})")
         out.message = (f"The loads cannot be carried through the contacts{where}: "
-                       f"{mech.description}; {mechanism_pairs(mech, pairs)}.")
+                       f"{mech.description}; {pairs_words(mech, pairs)}.")
     elif res.status == Status.RETURNED:
         out.status = "failed"
         out.message = (f"The path turned back to {alg.parameter} 0 (no continuation to full "

@@ -21,7 +21,8 @@ from contactlcp.analysis import (CHECK_LIMITS, ContactResult, Internals, Prepare
                                  failing_checks)
 from contactlcp.contact.evolution import JUMP, Change, Evolution, _Singular
 from contactlcp.contact.formulation import limit_term, load_term
-from contactlcp.contact.recovery import mechanism, recover
+from contactlcp.contact.mechanism import mechanism, pairs_words
+from contactlcp.contact.recovery import recover
 from contactlcp.contact.sanity import not_finite, result_warnings
 from contactlcp.errors import ModelError
 from contactlcp.fem.checks import load_limits
@@ -83,6 +84,14 @@ class LoadParts:
                 f += k * self.f[c]
                 v += k * self.values[c]
         return self.prep.basic.with_loads(f, v)
+
+    def rate(self, rates: dict[str, float]) -> np.ndarray:
+        """The load vector growing at ``rates`` (factor per unit of a stage's parameter)."""
+        out = np.zeros(self.prep.system.dofs.n_dofs)
+        for c, r in rates.items():
+            if r:
+                out += r * self.f[c]
+        return out
 
     def displacement(self, d: np.ndarray, factors: dict[str, float]) -> np.ndarray:
         """Nodal displacements for dislocations ``d`` under ``factors`` (one solve)."""
@@ -300,12 +309,14 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
             elif end_state.status == "mechanism":
                 res.status = "mechanism"
                 res.limit = end_state.t
-                mech = mechanism(parts.loaded(factors), prep.lcp, end_state.ray_z)
+                mech = mechanism(parts.loaded(factors), prep.lcp, end_state.ray_z,
+                                 rate=parts.rate(rates))
                 res.mechanism = mech
                 unconfirmed = _beyond(evo, start, rates, end_state.t)
                 what = "collapse" if stage.open_ended else "a mechanism forms"
                 res.message = (f"{label}: {what} at t = {end_state.t:.6g} ({_words(factors)}): "
-                               f"{mech.description}.")
+                               f"{mech.description}"
+                               + ("." if stage.open_ended else f"; {pairs_words(mech, pairs)}."))
                 if res.load_factor is not None:
                     res.message += f" Collapse load factor λ* = {res.load_factor:.6g}."
                 if unconfirmed:
