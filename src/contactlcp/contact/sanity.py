@@ -123,13 +123,16 @@ def result_warnings(result) -> list[str]:
     if big is None or big["model_size"] <= 0:
         return out
     umax, size = big["value"], big["model_size"]
-    if umax <= SMALL_DISPLACEMENT * size:
+    # the units warning said before solving already names the cause: once is enough
+    if umax <= SMALL_DISPLACEMENT * size or _has_kind(result.warnings, UNITS):
         return out
-    return out + [f"the largest displacement, {umax:.4g} at node {big['node']} of body "
+    return out + [Said(
+            f"the largest displacement, {umax:.4g} at node {big['node']} of body "
             f"{big['body']!r} ({big['x']:.4g}, {big['y']:.4g}), is {umax / size:.3g} times "
             f"the model size ({size:.4g}): small-displacement theory does not hold there. "
             "Check that Young's moduli, loads and lengths are in one consistent set of "
-            "units (e.g. E in Pa with loads in N and lengths in m, not E in MPa)"]
+            "units (e.g. E in Pa with loads in N and lengths in m, not E in MPa)",
+            LARGE_DISPLACEMENT)]
 
 
 def checkerboard_warnings(result) -> list[str]:
@@ -221,4 +224,68 @@ def not_finite(result) -> list[str]:
     lam = getattr(result, "load_factor", None)
     if lam is not None and not np.isfinite(lam):
         out.append(f"the load factor ({lam!r})")
+    return out
+
+
+#: kinds of warning that a run says once, however many states (stages) show them: the
+#: units of the data, and displacements too large for small-displacement theory
+UNITS, LARGE_DISPLACEMENT = "units", "large displacement"
+#: the softest Young's modulus [Pa] a structural material is taken to have (soft clay,
+#: rubber: about 1 MPa); below it in a model with units, E was probably given in MPa
+SOFTEST_E = 1.0e6
+
+
+class Said(str):
+    """A warning with its ``kind`` (:data:`UNITS`, :data:`LARGE_DISPLACEMENT`, or None):
+    text like any other, but a load history says a kind once (:func:`said_before`),
+    not at every stage with other numbers."""
+
+    kind: str | None
+
+    def __new__(cls, text: str, kind: str | None = None):
+        out = super().__new__(cls, text)
+        out.kind = kind
+        return out
+
+    def __reduce__(self):
+        return (Said, (str(self), self.kind))
+
+
+def _has_kind(warnings, kind: str) -> bool:
+    return any(getattr(w, "kind", None) == kind for w in warnings)
+
+
+def said_before(warning, warnings) -> bool:
+    """Whether ``warning`` is in ``warnings`` already: the same text, or a warning of the
+    same kind (:class:`Said`)."""
+    kind = getattr(warning, "kind", None)
+    return warning in warnings or (kind is not None and _has_kind(warnings, kind))
+
+
+def modulus_warnings(model, pascal: float | None) -> list[str]:
+    """Before solving: a warning per material of a continuum whose Young's modulus is
+    softer than any structural material (:data:`SOFTEST_E`) in the model's stress unit
+    (``pascal``: its size in Pa; None, a model in consistent units: nothing to say),
+    typically E in MPa (30 000 for concrete) in a model in N and m."""
+    if not pascal:
+        return []
+    out, seen = [], []
+    for b in model.bodies:
+        m = b.material
+        if not b.is_continuum or any(m is x for x in seen):
+            continue
+        seen.append(m)
+        e_pa = m.E * pascal
+        if not e_pa < SOFTEST_E:
+            continue
+        who = f"material {m.name!r}" if m.name else f"the material of body {b.name!r}"
+        bodies = ", ".join(repr(x.name) for x in model.bodies if x.material is m)
+        unit = "Pa" if pascal == 1.0 else f"{pascal:g} Pa"
+        out.append(Said(
+            f"units: {who} (bodies {bodies}) has E = {m.E:.6g} in the model's stress unit "
+            f"({unit}), {e_pa:.3g} Pa: softer than any structural material (soft clay and "
+            f"rubber are about 1 MPa = 1e6 Pa and up). Is it in MPa? The tool does not "
+            f"convert units: E in MPa in a model in N and m gives displacements 1e6 times "
+            f"too large; give E in the model's stress unit (E = {m.E * 1e6 / pascal:.6g} "
+            "if it is in MPa)", UNITS))
     return out
