@@ -19,6 +19,7 @@ from contactlcp.cli import main
 from contactlcp.contact.resultants import interface_resultants
 from contactlcp.io import load_model, loads
 from contactlcp.io.history_results import interface_resultants as stage_resultants
+from contactlcp.io.history_results import round_off
 from contactlcp.reporting import report_html
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -311,9 +312,13 @@ def test_a_load_history_report_has_its_stages_events_and_final_state():
     assert [r[4][1] for r in stages["rows"]] == [len(s.events) for s in hist.stages]
     (name,) = stages["head"][8:9]
     assert name.startswith("ΣN base")
+    floors = round_off(hist)            # round-off is 0: ΣT of the pressed bar is 0
+    assert floors["base"] == pytest.approx(1e-12 * 1025425.78125, rel=1e-6)
     for row, s in zip(stages["rows"], hist.stages):
-        assert row[8][1] == stage_resultants(s)["base"]["N"]
-        assert row[9][1] == stage_resultants(s)["base"]["T"]
+        assert row[8][1] == stage_resultants(s, floors)["base"]["N"]
+        assert row[9][1] == stage_resultants(s, floors)["base"]["T"]
+    assert stages["rows"][0][9][1] == 0.0
+    assert abs(stage_resultants(hist.stages[0])["base"]["T"]) <= floors["base"]
     events = page.table("events")
     assert len(events["rows"]) == len(hist.events) == 150
     assert page.sections["events"] == "Events (150)"

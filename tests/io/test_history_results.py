@@ -102,17 +102,22 @@ def test_history_csv_has_one_row_per_curve_point(bar_out):
     assert header == history_columns(res, UNITS)
     assert len(rows) == len(curve["parameter"]) == 2 + 15 + 8
     col = {h: [r[k] for r in rows] for k, h in enumerate(header)}
-    # floats written with repr: the columns read back exactly
-    assert np.array_equal(np.array(col["displacement [m]"], float), curve["displacement"])
-    assert np.array_equal(np.array(col["factor pull"], float), curve["pull"])
-    assert np.array_equal(np.array(col["t"], float), curve["parameter"])
+    # floats written with 12 significant digits (the digits beyond are round-off): the
+    # columns read back to 5e-13 of each value
+    for key, ref in (("displacement [m]", curve["displacement"]), ("factor pull", curve["pull"]),
+                     ("t", curve["parameter"])):
+        np.testing.assert_allclose(np.array(col[key], float), ref, rtol=5e-12, atol=0)
+    digits = [len(x.split("e")[0].replace("-", "").replace(".", "").lstrip("0"))
+              for x in col["t"] + col["factor pull"] + col["displacement [m]"]]
+    assert max(digits) <= 12                    # 0.0099375, not 0.009937500000000061
     assert [int(k) for k in col["stage"]] == list(curve["stage"] + 1)
     assert sum(int(k) for k in col["events"]) == len(res.events)
     # the 13 re-sticks happen at the first point of the release stage
     release = [int(k) for k, st in zip(col["events"], col["stage"]) if st == "3"]
     assert release[0] == 13
     # the residual displacement after the release, the last row
-    assert float(col["displacement [m]"][-1]) == res.stages[2].curve["displacement"][-1]
+    assert float(col["displacement [m]"][-1]) == pytest.approx(
+        res.stages[2].curve["displacement"][-1], rel=5e-12)
     assert 0.4 < float(rows[-1][4]) / max(curve["displacement"]) < 0.6
 
 
@@ -173,9 +178,11 @@ def test_history_csv_of_the_footing_matches_its_curve(footing_out, tmp_path):
     curve = res.curve()
     assert len(rows) == len(curve["parameter"])
     k = header.index("displacement [m]")
-    assert np.array_equal([float(r[k]) for r in rows], curve["displacement"])
+    np.testing.assert_allclose([float(r[k]) for r in rows], curve["displacement"],
+                               rtol=5e-12, atol=0)
     k = header.index("factor push")
-    assert float(rows[-1][k]) == res.load_factor
+    assert float(rows[-1][k]) == pytest.approx(res.load_factor, rel=5e-12)
+    assert len(rows[-1][k]) <= len("0.") + 12            # 12 significant digits at most
     # the file alone, in other units
     write_history_csv(res, tmp_path / "h.csv", {"force": "kN", "length": "mm"})
     assert read_csv(tmp_path / "h.csv")[0][5:9] == [

@@ -48,12 +48,15 @@ class Material:
     """Linear-elastic isotropic material.
 
     ``E`` Young's modulus [Pa] (> 0), ``nu`` Poisson's ratio (−1 < ν < 0.5; ν < 0.5 in
-    plane strain too), ``density`` [kg/m³] (≥ 0, used only for self-weight).
+    plane strain too), ``density`` [kg/m³] (≥ 0, used only for self-weight); ``name``
+    what the outputs call it (a model file's ``[materials.<name>]``; None: unnamed), a
+    label that takes no part in comparing two materials.
     """
 
     E: float
     nu: float = 0.0
     density: float = 0.0
+    name: str | None = field(default=None, compare=False)
 
 
 @dataclass

@@ -49,7 +49,7 @@ def materials(top: Table) -> dict[str, fem.Material]:
         out[name] = fem.Material(
             E=m.number("E", expected="Young's modulus E [stress] > 0"),
             nu=m.number("nu", 0.0, "Poisson's ratio nu, -1 < nu < 0.5"),
-            density=m.number("density", 0.0, "a density [mass/length³] >= 0"))
+            density=m.number("density", 0.0, "a density [mass/length³] >= 0"), name=name)
     return out
 
 

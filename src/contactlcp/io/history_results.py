@@ -28,13 +28,15 @@ from pathlib import Path
 import numpy as np
 
 from contactlcp.contact.reactions import reactions as reaction_groups
+from contactlcp.contact.resultants import ROUND_OFF
 from contactlcp.contact.sanity import largest_displacement
 from contactlcp.io.units import label
 from contactlcp.io.results import (_finite, of_result, _write_csv, extremes, mechanism_record,
                                    units_of, write_contact_csv, write_interfaces_csv,
                                    solution_steps, write_outputs)
 
-__all__ = ["stage_record", "interface_resultants", "event_record", "history_summary", "history_columns",
+__all__ = ["stage_record", "interface_resultants", "round_off", "HISTORY_DIGITS", "event_record",
+           "history_summary", "history_columns",
            "history_records", "write_history_csv", "write_history_all",
            "stage_contact_name", "HISTORY_CSV"]
 
@@ -53,7 +55,7 @@ def _monitor_record(monitor) -> dict | None:
             "label": monitor.label()}
 
 
-def stage_record(stage) -> dict:
+def stage_record(stage, floors: dict | None = None) -> dict:
     """One stage of ``summary.json`` (a :class:`~contactlcp.stages.StageResult`).
 
     ``stage`` its number (from 1), ``name``, ``label``, ``open_ended``, ``status``
@@ -78,7 +80,7 @@ def stage_record(stage) -> dict:
         "mechanism": (mechanism_record(stage.mechanism) if stage.mechanism is not None
                       else None),
         "displacement": float(disp[-1]) if len(disp) else None,
-        "interfaces": interface_resultants(stage),
+        "interfaces": interface_resultants(stage, floors),
         "seconds": stage.seconds,
     }
     if s.open_ended:
@@ -98,13 +100,43 @@ def stage_record(stage) -> dict:
     return out
 
 
-def interface_resultants(stage) -> dict[str, dict[str, float]]:
+def interface_resultants(stage, floors: dict | None = None) -> dict[str, dict[str, float]]:
     """``{interface: {"N": ΣN, "T": ΣT}}`` at the end of a stage (the last point of its
     curve: ``ΣN`` of the normal forces, > 0 compression, ``ΣT`` of the tangential forces
-    on side A along ``t``)."""
+    on side A along ``t``); a value within ``floors[interface]`` (:func:`round_off`) is
+    0."""
     c = stage.curve
-    return {name: {"N": float(n[-1]), "T": float(c["tangential"][name][-1])}
+    floors = floors or {}
+
+    def rep(v, name):
+        return 0.0 if abs(v) <= floors.get(name, 0.0) else float(v)
+
+    return {name: {"N": rep(n[-1], name), "T": rep(c["tangential"][name][-1], name)}
             for name, n in c.get("normal", {}).items() if len(n)}
+
+
+def round_off(history) -> dict[str, float]:
+    """``{interface: floor}``: a curve's ``ΣN`` or ``ΣT`` within
+    :data:`~contactlcp.contact.resultants.ROUND_OFF` of the interface's largest |ΣN|,
+    |ΣT| along the whole history is round-off (9e-12 N of a base that carries 148 800 N),
+    written as 0 in history.csv, summary.json and the report's stage table."""
+    out: dict[str, float] = {}
+    for s in history.stages:
+        for key in ("normal", "tangential"):
+            for name, v in s.curve.get(key, {}).items():
+                v = np.asarray(v, float)
+                big = float(np.nanmax(np.abs(v), initial=0.0)) if v.size else 0.0
+                out[name] = max(out.get(name, 0.0), ROUND_OFF * big)
+    return out
+
+
+#: significant digits of history.csv: the event instants are found to about 1e-12
+#: relative, the digits beyond are round-off (1.0000000000000004 is 1)
+HISTORY_DIGITS = 12
+
+
+def _digits(v: float) -> float:
+    return float(f"{v:.{HISTORY_DIGITS}g}")
 
 
 def event_record(event) -> dict:
@@ -121,12 +153,13 @@ def history_summary(history, units: dict | None = None, **extra) -> dict:
     [MB]), ``stages`` (:func:`stage_record`), ``events``
     (:func:`event_record`), warnings, notes, units."""
     out = dict(extra)
+    floors = round_off(history)
     out.update({
         "analysis": "load history", "status": history.status, "message": history.message,
         "success": history.success, "load_factor": history.load_factor,
         "monitor": _monitor_record(history.monitor), "timings": dict(history.timings),
         "memory": dict(history.memory),
-        "stages": [stage_record(s) for s in history.stages],
+        "stages": [stage_record(s, floors) for s in history.stages],
         "events": [event_record(e) for e in history.events],
         "warnings": list(history.warnings), "notes": list(history.notes),
         "units": units_of(of_result(history, units)),
@@ -159,8 +192,10 @@ def history_records(history) -> list[list]:
     """Rows of ``history.csv``, one per curve point (``HistoryResult.curve()`` in
     order): stage number (from 1), stage parameter, the factors, the monitored
     displacement, ``ΣN`` and ``ΣT`` of every interface, the number of pair changes at
-    that point."""
+    that point. Numbers with :data:`HISTORY_DIGITS` significant digits, round-off of
+    ``ΣN`` and ``ΣT`` 0 (:func:`round_off`)."""
     cases, names = _cases(history), _interfaces(history)
+    floors = round_off(history)
     rows = []
     for s in history.stages:
         c = s.curve
@@ -170,11 +205,12 @@ def history_records(history) -> list[list]:
         changes = np.bincount(s.event_points(), minlength=len(t)) if s.events else \
             np.zeros(len(t), int)
         for k in range(len(t)):
-            f = [float(c["factors"][n][k]) if n in c["factors"] else 0.0 for n in cases]
-            nt = [float(c[key][name][k]) if name in c.get(key, {}) else None
+            f = [_digits(c["factors"][n][k]) if n in c["factors"] else 0.0 for n in cases]
+            nt = [(0.0 if abs(c[key][name][k]) <= floors.get(name, 0.0)
+                   else _digits(c[key][name][k])) if name in c.get(key, {}) else None
                   for name in names for key in ("normal", "tangential")]
-            rows.append([s.index + 1, float(t[k]), *f, float(c["displacement"][k]), *nt,
-                         int(changes[k])])
+            rows.append([s.index + 1, _digits(t[k]), *f, _digits(c["displacement"][k]),
+                         *nt, int(changes[k])])
     return rows
 
 

@@ -33,8 +33,9 @@ from contactlcp import fem
 from contactlcp.analysis import (ALGORITHMS, ContactModel, ContactResult, PreparedModel,
                                  prepare, solve)
 from contactlcp.contact.pairs import build_pairs
+from contactlcp.contact.sanity import modulus_warnings
 from contactlcp.errors import ModelError
-from contactlcp.io.units import check_units
+from contactlcp.io.units import check_units, in_pascal
 from contactlcp.io import actions, bodies, stages
 from contactlcp.io.interfaces import interface
 from contactlcp.io.fields import MAX_LINKING_TABLES, Table, listing, passing, quote, suggest
@@ -86,6 +87,9 @@ class ModelFile:
                 # the few checks that need the assembled contact problem (e.g. a contact
                 # link between two supported DOFs) come only now; say which file it was
                 raise ModelError(f"{self.source}: {e}") from None
+            # the file knows its units: E in MPa in a model in N and m is said now, once,
+            # before solving (every result and stage carries the prepared model's warnings)
+            self._prepared.warnings.extend(modulus_warnings(self.model, in_pascal(self.units)))
         return self._prepared
 
     def solve(self, **options) -> ContactResult | HistoryResult:

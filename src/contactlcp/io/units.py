@@ -18,7 +18,7 @@ import re
 from contactlcp.errors import ModelError
 
 __all__ = ["CONSISTENT", "FORCE_UNITS", "LENGTH_UNITS", "STRESS_UNITS", "derived_stress",
-           "check_units", "units_of", "label"]
+           "derived_density", "in_pascal", "check_units", "units_of", "label"]
 
 #: what outputs say of a model without ``[units]``
 CONSISTENT = "consistent units"
@@ -45,6 +45,17 @@ def derived_stress(force: str, length: str) -> str:
     return _NAMED.get((force, length), f"{force}/{length}²")
 
 
+#: the mass / length³ of a force and a length unit (mass = force · s² / length)
+_DENSITY = {("N", "m"): "kg/m³", ("kN", "m"): "t/m³", ("N", "mm"): "t/mm³",
+            ("kN", "mm"): "kt/mm³"}
+
+
+def derived_density(force: str, length: str) -> str:
+    """The density unit of a model in ``force`` and ``length`` (seconds for time):
+    ``kg/m³`` for N and m, ``t/m³`` for kN and m, otherwise ``force·s²/length⁴``."""
+    return _DENSITY.get((force, length), f"{force}·s²/{length}⁴")
+
+
 def _in_pascal(name: str) -> float | None:
     """A stress unit's size in pascals (``kPa``, ``N/mm^2``, ``kN/m²``), None if unknown."""
     if name in STRESS_UNITS:
@@ -53,6 +64,13 @@ def _in_pascal(name: str) -> float | None:
     if m and m["f"] in FORCE_UNITS and m["l"] in LENGTH_UNITS:
         return FORCE_UNITS[m["f"]] / LENGTH_UNITS[m["l"]] ** 2
     return None
+
+
+def in_pascal(units: dict | None) -> float | None:
+    """The size in pascals of a ``[units]`` table's stress unit (its ``stress``, or force
+    / length²); None without units or for a unit the tool does not know."""
+    u = units_of(units)
+    return _in_pascal(u["stress"]) if u["stress"] else None
 
 
 def _field(where: str, stress: str) -> str:

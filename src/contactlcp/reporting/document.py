@@ -14,6 +14,8 @@ from pathlib import Path
 from contactlcp import __version__
 from contactlcp.algorithms import ALGORITHMS
 from contactlcp.contact.reactions import reactions
+from contactlcp.io.history_results import interface_resultants as stage_resultants
+from contactlcp.io.history_results import round_off
 from contactlcp.io.units import units_of
 from contactlcp.reporting import state
 from contactlcp.reporting.model import case_resultants, model_section
@@ -47,6 +49,15 @@ class Context:
         #: the unit of the contact stresses in the tables and the figures drawn here
         #: (:func:`contactlcp.post.units.figure_units`; "auto" as the console)
         self.stress_unit = stress_unit
+
+    def model_units(self) -> dict:
+        """The unit names of the model's quantities: force, length, stress and, when the
+        ``[units]`` table gives them, density and acceleration."""
+        if not self.units:
+            return {}
+        extra = {k: str(self.raw_units[k]) for k in ("density", "acceleration")
+                 if k in self.raw_units}
+        return {**self.units, **extra}
 
     def units_line(self) -> str:
         if not self.units:
@@ -111,7 +122,7 @@ def result_document(result, ctx: Context) -> str:
         state.verdict(result.status, result.message, rows),
         state.warnings_section(result.warnings, result.notes),
         model_section(system, result.pairs, ctx.interfaces, reactions(result), system.case,
-                      ctx.units),
+                      ctx.model_units()),
         state.run_section(_algorithm_text(result), result.timings, result.memory,
                           ctx.seconds),
         state.checks_section(result),
@@ -174,18 +185,20 @@ def _factors(stage) -> str:
                      + [f"{c} {num(v)}" for c, v in held]) or "no load case"
 
 
-def _stage_resultants(stage, names) -> list:
-    c = stage.curve
+def _stage_resultants(stage, names, floors) -> list:
+    """ΣN, ΣT of every interface at the end of ``stage``, round-off 0
+    (:func:`contactlcp.io.history_results.round_off`)."""
+    got = stage_resultants(stage, floors)
     out = []
     for name in names:
-        n = c.get("normal", {}).get(name, ())
-        t = c.get("tangential", {}).get(name, ())
-        out += [float(n[-1]) if len(n) else None, float(t[-1]) if len(t) else None]
+        r = got.get(name, {})
+        out += [r.get("N"), r.get("T")]
     return out
 
 
 def _stages_section(history, ctx: Context) -> Html:
     names = list(dict.fromkeys(n for s in history.stages for n in s.curve.get("normal", {})))
+    floors = round_off(history)
     F, L = (f" [{ctx.units[k]}]" if k in ctx.units else "" for k in ("force", "length"))
     head = [Cell("stage", "n"), "name", "status", "factors", Cell("events", "n"),
             Cell("steps", "n"), Cell("λ*", "n"), Cell(f"displacement{L}", "n")]
@@ -196,7 +209,8 @@ def _stages_section(history, ctx: Context) -> Html:
         disp = s.curve.get("displacement", ())
         rows.append([s.index + 1, s.stage.name or "–", s.status, _factors(s), len(s.events),
                      int(s.steps), s.load_factor,
-                     float(disp[-1]) if len(disp) else None, *_stage_resultants(s, names)])
+                     float(disp[-1]) if len(disp) else None,
+                     *_stage_resultants(s, names, floors)])
     monitor = history.monitor.label() if history.monitor is not None else None
     parts = [table(head, rows, cls="stages", caption="At the end of every stage")]
     if monitor:
@@ -257,7 +271,7 @@ def history_document(history, ctx: Context) -> str:
         factors = last.factors_end if last is not None else system.case
         res = case_resultants(system)
         parts += [model_section(system, final.pairs, ctx.interfaces, reactions(final),
-                                factors, ctx.units),
+                                factors, ctx.model_units()),
                   _stages_section(history, ctx),
                   state.run_section("The load history is followed event by event along "
                                     "the exact quasi-static evolution of the discrete "

@@ -13,7 +13,8 @@ import numpy as np
 
 from contactlcp import fem
 from contactlcp.contact.interface import COULOMB, FRICTIONLESS, ROUGH, TRESCA
-from contactlcp.contact.reactions import SHARED_RULE, SUPPORT, short_name
+from contactlcp.contact.reactions import ROUND_OFF, SHARED_RULE, SUPPORT, short_name
+from contactlcp.io.units import derived_density, derived_stress
 from contactlcp.reporting.page import Cell, Html, esc, facts, num, section, table
 
 __all__ = ["case_resultants", "model_section"]
@@ -46,25 +47,51 @@ def _intensity(value) -> str:
     return f"varies ({num(np.nanmin(a))} … {num(np.nanmax(a))})"
 
 
-def _load_row(load) -> tuple[str, str, str, str]:
-    """``(type, body, where, values)`` of one load."""
+class _Units:
+    """The unit names of the model's quantities (empty in consistent units): force,
+    length, stress, density, acceleration, and a value with its unit (:meth:`of`)."""
+
+    def __init__(self, units: dict | None):
+        u = units or {}
+        self.F, self.L = u.get("force", ""), u.get("length", "")
+        self.S = u.get("stress", "") or (derived_stress(self.F, self.L)
+                                         if self.F and self.L else "")
+        self.rho = u.get("density", "") or (derived_density(self.F, self.L)
+                                            if self.F and self.L else "")
+        self.g = u.get("acceleration", "") or (f"{self.L}/s²" if self.L else "")
+
+    @staticmethod
+    def of(text: str, unit: str) -> str:
+        return f"{text} {unit}" if unit else text
+
+    @staticmethod
+    def head(title: str, unit: str) -> str:
+        return f"{title} [{unit}]" if unit else title
+
+
+def _load_row(load, u: _Units = _Units(None)) -> tuple[str, str, str, str]:
+    """``(type, body, where, values)`` of one load, each value with its unit."""
     if isinstance(load, fem.NodalLoad):
-        vals = [f"{k} = {num(v)}" for k, v in (("fx", load.fx), ("fy", load.fy),
-                                              ("m", load.m)) if v]
+        vals = [u.of(f"{k} = {num(v)}", unit) for k, v, unit in
+                (("fx", load.fx, u.F), ("fy", load.fy, u.F),
+                 ("m", load.m, f"{u.F}·{u.L}" if u.F else "")) if v]
         return "nodal", load.body, _nodes(load.nodes), ", ".join(vals) or "0"
     if isinstance(load, fem.EdgeLoad):
-        vals = [f"{k} {_intensity(v)}" for k, v in (("pressure", load.pressure),
-                                                    ("shear", load.shear))
+        vals = [u.of(f"{k} {_intensity(v)}", u.S) for k, v in (("pressure", load.pressure),
+                                                               ("shear", load.shear))
                 if callable(v) or np.any(np.asarray(v, float) != 0)]
         return "edge", load.body, _nodes(load.edges, what="edge"), ", ".join(vals) or "0"
     if isinstance(load, fem.BeamLoad):
-        vals = [f"{k} {_intensity(v)}" for k, v in (("qx", load.qx), ("qy", load.qy))
+        line = f"{u.F}/{u.L}" if u.F and u.L else ""
+        vals = [u.of(f"{k} {_intensity(v)}", line) for k, v in (("qx", load.qx),
+                                                                ("qy", load.qy))
                 if callable(v) or np.any(np.asarray(v, float) != 0)]
         return ("beam", load.body, _nodes(load.elements, what="element"),
                 ", ".join(vals) + f" ({load.axes} axes)")
     if isinstance(load, fem.Gravity):
         bodies = "all" if load.bodies is None else ", ".join(load.bodies)
-        return "gravity", bodies, "body force", f"g = ({num(load.g[0])}, {num(load.g[1])})"
+        return ("gravity", bodies, "body force",
+                u.of(f"g = ({num(load.g[0])}, {num(load.g[1])})", u.g))
     return type(load).__name__, getattr(load, "body", ""), "", ""
 
 
@@ -73,23 +100,31 @@ def case_resultants(system) -> dict[str, np.ndarray]:
     1 (the loads of a combination are the factors times these: the resultant is
     linear)."""
     model, dofs = system.model, system.dofs
-    return {name: fem.resultant(dofs, fem.load_vector(model, dofs, {name: 1.0}))
-            for name in model.load_cases}
+    size = float(np.ptp(dofs.coords, axis=0).max()) if dofs.n_nodes > 1 else 1.0
+    out = {}
+    for name in model.load_cases:
+        f = fem.load_vector(model, dofs, {name: 1.0})
+        r = fem.resultant(dofs, f)
+        # round-off is 0 (contact.reactions.ROUND_OFF of the case's own size)
+        floor = ROUND_OFF * float(np.abs(f).sum()) * np.array([1.0, 1.0, size])
+        out[name] = np.where(np.abs(r) <= floor, 0.0, r)
+    return out
 
 
-def _law(kind: int, friction, tresca) -> str:
+def _law(kind: int, friction, tresca, stress: str = "") -> str:
     if kind == ROUGH:
         return "rough (no slip while closed)"
     if kind == COULOMB:
         return f"Coulomb, f = {num(friction)}"
     if kind == TRESCA:
-        return f"Tresca, limit {num(tresca)}" if tresca is not None else "Tresca"
+        return (_Units.of(f"Tresca, limit {num(tresca)}", stress) if tresca is not None
+                else "Tresca")
     if kind == FRICTIONLESS:
         return "frictionless"
     return str(kind)
 
 
-def _interface_rows(pairs, interfaces):
+def _interface_rows(pairs, interfaces, stress: str = ""):
     """``(name, side A, side B, friction law, method, pairs)`` per interface: from the
     :class:`~contactlcp.contact.Interface` objects when given, else from the pairs."""
     counts = {n: int(np.sum(pairs.interface == k)) for k, n in enumerate(pairs.names)}
@@ -98,7 +133,8 @@ def _interface_rows(pairs, interfaces):
             side_b = (f"{i.body_b}, {_nodes(i.nodes_b)}" if i.body_b is not None
                       else "rigid base")
             yield (i.name, f"{i.body_a}, {_nodes(i.nodes_a)}", side_b,
-                   _law(i.kind, i.friction, i.tresca), i.method, counts.get(i.name, 0))
+                   _law(i.kind, i.friction, i.tresca, stress), i.method,
+                   counts.get(i.name, 0))
         return
     for k, name in enumerate(pairs.names):
         sel = np.flatnonzero(pairs.interface == k)
@@ -123,7 +159,7 @@ def _supports_part(model, reactions, F: str, L: str) -> list:
     rows = []
     for k, s in enumerate(model.supports):
         g = groups[k] if groups else None
-        rows.append([s.body, _nodes(s.nodes), s.dofs, _support_value(s.value),
+        rows.append([s.body, _nodes(s.nodes), s.dofs, _support_value(s.value, L),
                      s.case or "–", *((g["Rx"], g["Ry"]) if g else (None, None)),
                      *((g["M"] if g["rotational"] else None,) if moment else ())])
     if groups:
@@ -152,13 +188,13 @@ def _supports_part(model, reactions, F: str, L: str) -> list:
     return parts
 
 
-def _support_value(value) -> str:
+def _support_value(value, length: str = "") -> str:
     if callable(value):
         return "prescribed, a function of (x, y)"
     a = np.asarray(value, float)
     if not np.any(a):
         return "fixed"
-    return f"prescribed {_intensity(value)}"
+    return _Units.of(f"prescribed {_intensity(value)}", length)
 
 
 def model_section(system, pairs, interfaces=None, reactions=None, factors=None,
@@ -167,8 +203,8 @@ def model_section(system, pairs, interfaces=None, reactions=None, factors=None,
     carries in ``factors`` and its resultant), supports (with their reactions:
     ``reactions`` the record of :func:`contactlcp.contact.reactions.reactions`, None
     without a solution) and interfaces (friction law and pair count)."""
-    u = units or {"force": "", "length": ""}
-    F, L = u.get("force", ""), u.get("length", "")
+    un = _Units(units)
+    F, L = un.F, un.L
     model, dofs = system.model, system.dofs
     factors = dict(system.case if factors is None else factors)
     n_el = sum(b.mesh.n_elements for b in model.bodies)
@@ -180,35 +216,44 @@ def model_section(system, pairs, interfaces=None, reactions=None, factors=None,
         ("joints", _n(len(model.joints), "joint") if model.joints else None),
     ])]
 
+    # by name and value: two materials of the same values are two rows if named apart
     materials: list = []
     for b in model.bodies:
-        if b.material not in materials:
+        if not any(m is b.material or (m == b.material and m.name == b.material.name)
+                   for m in materials):
             materials.append(b.material)
+
+    def which(mat) -> int:
+        return next(k for k, m in enumerate(materials)
+                    if m is mat or (m == mat and m.name == mat.name))
+
+    names = [m.name or f"#{k + 1}" for k, m in enumerate(materials)]
     rows = []
     for b in model.bodies:
         if b.is_continuum:
-            what = f"plane {b.plane}, thickness {num(b.thickness)}"
+            what = f"plane {b.plane}, thickness {un.of(num(b.thickness), L)}"
         else:
-            what = f"area {num(b.area)}" + (f", inertia {num(b.inertia)}"
-                                            if b.inertia is not None else "")
-        rows.append([b.name, b.element, what, materials.index(b.material) + 1,
+            what = f"area {un.of(num(b.area), f'{L}²' if L else '')}" + (
+                f", inertia {un.of(num(b.inertia), f'{L}⁴' if L else '')}"
+                if b.inertia is not None else "")
+        rows.append([b.name, b.element, what, names[which(b.material)],
                      int(b.mesh.n_nodes), int(b.mesh.n_elements)])
     parts.append(Html("<h3>Bodies</h3>"))
-    parts.append(table(["body", "element", "section", Cell("material", "n"),
+    parts.append(table(["body", "element", "section", "material",
                         Cell("nodes", "n"), Cell("elements", "n")], rows))
     parts.append(Html("<h3>Materials</h3>"))
     parts.append(table(
-        [Cell("material", "n"), Cell("E", "n"), Cell("ν", "n"), Cell("density", "n"),
-         "bodies"],
-        ([k + 1, m.E, m.nu, m.density,
-          ", ".join(b.name for b in model.bodies if b.material == m)]
+        ["material", Cell(un.head("E", un.S), "n"), Cell("ν", "n"),
+         Cell(un.head("density", un.rho), "n"), "bodies"],
+        ([names[k], m.E, m.nu, m.density,
+          ", ".join(b.name for b in model.bodies if which(b.material) == k)]
          for k, m in enumerate(materials))))
 
     parts.append(Html("<h3>Loads</h3>"))
     rows = []
     for case, loads in model.load_cases.items():
         for load in loads:
-            rows.append([case, float(factors.get(case, 0.0)), *_load_row(load)])
+            rows.append([case, float(factors.get(case, 0.0)), *_load_row(load, un)])
     if rows:
         parts.append(table(["case", Cell("factor", "n"), "type", "body", "where", "values"],
                            rows))
@@ -232,5 +277,5 @@ def model_section(system, pairs, interfaces=None, reactions=None, factors=None,
 
     parts.append(Html("<h3>Interfaces</h3>"))
     parts.append(table(["interface", "side A", "side B", "friction", "method",
-                        Cell("pairs", "n")], _interface_rows(pairs, interfaces)))
+                        Cell("pairs", "n")], _interface_rows(pairs, interfaces, un.S)))
     return section("model", heading, *parts)
