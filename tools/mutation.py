@@ -95,6 +95,11 @@ MUTANTS: list[Mutant] = [
            "floor = max(1e-4 * fscale, scales.round_off)",
            "floor = max(1e-1 * fscale, scales.round_off)",
            T_CHECKS, "the floor of an unloaded direction 1e-4 -> 1e-1 of the load"),
+    Mutant("checks-balance-round-off", "contact/checks.py",
+           "BALANCE_ROUND_OFF = 10.0",
+           "BALANCE_ROUND_OFF = 1e6",
+           ("tests/contact/test_body_balance_round_off.py",) + tuple(T_CHECKS),
+           "a body balance's round-off allowance 10 -> 1e6 eps of its internal forces"),
     # ------------------------------------------------------------------ contact/mortar.py
     Mutant("mortar-farthest-face", "contact/mortar.py",
            "j = cand[np.argmin(np.abs(h[cand]))]",

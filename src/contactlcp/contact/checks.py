@@ -137,6 +137,8 @@ def checks(state: CheckInput) -> dict[str, float]:
     # every body on its own (bodies merged by joints as one): applied load + support
     # reactions + contact forces on it, against its own loads and reactions
     total = f + reactions + contact
+    internal = (_internal_forces(system, state.u_def, contact)
+                if state.u_def is not None else None)
     worst_body = 0.0
     for group in _joined_groups(system.model):
         mask = np.zeros(dofmap.n_dofs, bool)
@@ -144,7 +146,7 @@ def checks(state: CheckInput) -> dict[str, float]:
             dofs = dofmap.node_dofs[dofmap.nodes(name)]
             mask[dofs[dofs >= 0]] = True
         worst_body = max(worst_body, _balance(dofmap, mask, total, known, floor,
-                                              np.where(mask, contact, 0.0)))
+                                              np.where(mask, contact, 0.0), internal))
     coulomb = (pairs.kind == COULOMB) | (pairs.kind == ROUGH)
     cone = np.zeros(pairs.m)
     cone[coulomb] = np.abs(table.x_t[coulomb]) - pairs.friction[coulomb] * table.x_n[coulomb]
@@ -207,11 +209,22 @@ def _joined_groups(model) -> list[list[str]]:
 
 
 def _balance(dofmap, mask: np.ndarray, total: np.ndarray, known: np.ndarray,
-             floor: float, contact: np.ndarray | None = None) -> float:
+             floor: float, contact: np.ndarray | None = None,
+             internal: np.ndarray | None = None) -> float:
     """Largest relative imbalance of the nodes ``mask``: force in x, in y and moment
     about their centre, each against the loads and reactions on them in that direction
     (``known``: what the data give, not what the solution computed), at least
-    ``floor``; the moment against those forces times the part's size."""
+    ``floor``; the moment against those forces times the part's size.
+
+    ``internal`` (all DOFs: ``Σ_j |K_ij| |u_def,j| + |f_i| + |f_contact,i|``, the
+    internal forces the nodal forces are sums of) bounds the round-off of a resultant:
+    a sum of ``n`` nodal forces, each the difference of internal forces, carries about
+    ``eps × Σ internal`` of round-off however well the system was solved. An imbalance
+    within :data:`BALANCE_ROUND_OFF` times that is measured as round-off (against 1e8
+    times it, as :class:`Scales` does for a model whose forces are all round-off): a
+    roller held sideways by a soft truss balanced to 4.9e-7 N of 8.6e5 N, 2.3e-9 of the
+    1e-4 floor at a/h 30 and more on finer meshes, where its 5,500 nodes' internal
+    forces add up to 3.2e11 N (round-off 7e-5 N)."""
     nd = dofmap.node_dofs
     nodes = np.flatnonzero(mask[nd[:, 0]])
     if not nodes.size:
@@ -234,14 +247,23 @@ def _balance(dofmap, mask: np.ndarray, total: np.ndarray, known: np.ndarray,
     # it) and, so that the round-off of large self-balancing contact forces (the x
     # components of pressure on a curved surface) passes, a millionth of those
     cx, cy = (np.zeros(1), np.zeros(1)) if contact is None else parts(contact)[:2]
-    sx = max(float(np.abs(kx).sum()), floor, 1e-6 * float(np.abs(cx).sum()))
-    sy = max(float(np.abs(ky).sum()), floor, 1e-6 * float(np.abs(cy).sum()))
+    if internal is None:
+        nx = ny = 0.0
+    else:
+        eps = np.finfo(float).eps
+        nx = 1e8 * BALANCE_ROUND_OFF * eps * float(internal[d[:, 0]].sum())
+        ny = 1e8 * BALANCE_ROUND_OFF * eps * float(internal[d[:, 1]].sum())
+    sx = max(float(np.abs(kx).sum()), floor, 1e-6 * float(np.abs(cx).sum()), nx)
+    sy = max(float(np.abs(ky).sum()), floor, 1e-6 * float(np.abs(cy).sum()), ny)
     sc = 1e-6 * (float(np.abs(cx).sum()) + float(np.abs(cy).sum()))
     sm = max((float(np.abs(kx).sum()) + float(np.abs(ky).sum())) * max(size, 1e-300)
-             + float(np.abs(km).sum()), max(floor, sc) * max(size, 1e-300))
+             + float(np.abs(km).sum()), max(floor, sc, nx + ny) * max(size, 1e-300))
     return max(abs(fx.sum()) / sx, abs(fy.sum()) / sy, abs(mz.sum()) / sm)
 
 
+#: a resultant balances to about this many times ``eps × Σ internal forces`` of its
+#: nodes (see :func:`_balance`): what a correct solve in double precision delivers
+BALANCE_ROUND_OFF = 10.0
 #: the nodal residual counts ``K`` times a rigid motion (zero strain in exact arithmetic)
 #: at this fraction of ``|K| |motion|``: its round-off, measured at up to 2e-16 of that
 #: (a block 1e12 stiffer than its base, floating on it or pushed into it), then weighs
@@ -252,6 +274,16 @@ RIGID_ROUND_OFF = 1e-3
 #: (the middle of three plates, untouched at a stage: 2.5e-7 N, 1.7e-16 of the model's
 #: 1.5e9 N), weighed like the rigid motions' round-off
 NODAL_FLOOR = 1e-3
+
+
+def _internal_forces(system: LinearSystem, u_def: np.ndarray,
+                     contact: np.ndarray) -> np.ndarray:
+    """``Σ_j |K_ij| |u_def,j| + |f_i| + |f_contact,i|`` for every DOF: the size of the
+    internal forces a nodal force is the sum of (``u_def`` the deformation alone, so that
+    a stiff body's rigid motion does not count), one product with ``|K|``."""
+    K = sp.csr_matrix(system.K)
+    absK = sp.csr_matrix((np.abs(K.data), K.indices, K.indptr), shape=K.shape)
+    return absK @ np.abs(u_def) + np.abs(system.f) + np.abs(contact)
 
 
 def _nodal_residual(system: LinearSystem, u: np.ndarray, u_def: np.ndarray,
