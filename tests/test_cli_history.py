@@ -165,11 +165,12 @@ def test_footing_prints_the_collapse_factor_and_its_mechanism(tmp_path, capsys):
     assert main(["solve", str(FOOTING_SLIDING), "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     lam = FRICTION * (W + V) / H                       # λ* H = f (W + V) = 2.108
-    assert (f"Collapse load factor λ* = {lam:.4g} (push): body 'footing' slides along +x"
+    assert (f"Limit load reached: λ* = {lam:.4g} (push): body 'footing' slides along +x"
             in printed)
-    assert "Collapse load factor λ* = 2.108 (push)" in printed
+    assert "Limit load reached: λ* = 2.108 (push)" in printed
+    assert printed.count("load history: limit load reached after 3 stages, ") == 1
     push = stage_block(printed, "stage 3 ('push')")
-    assert push.startswith("stage 3 ('push'): mechanism, ")
+    assert push.startswith("stage 3 ('push'): limit load reached, ")
     assert "  zones: 0 pairs stick, 41 slip, 0 are open\n" in push
     # the printed resultants, read back (ΣT = −λ* H = −316186.5 N sits on a rounding
     # boundary of the 6 digits printed, so compare numbers, not text)

@@ -263,8 +263,8 @@ def test_key_numbers_of_solve_and_of_a_load_history(workdir):
     output = _cli("solve", "examples/footing/footing_sliding.toml")
     page = _transcript("docs/getting-started.md", "examples/footing/footing_sliding.toml:")
     _same_key_numbers(page, output, [
-        r"load history: mechanism after (\d+) stages, (\d+) events",
-        r"Collapse load factor λ\* = (\S+) \(push\)",
+        r"load history: limit load reached after (\d+) stages, (\d+) events",
+        r"Limit load reached: λ\* = (\S+) \(push\)",
         r"factors: push 0 → (\S+),",
         # the final state: the line of the interface that slides on every pair
         r"base +0 pairs stick, \d+ slip, 0 are open; closed length \S+ m; ΣN (\d+) N, "

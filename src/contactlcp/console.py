@@ -276,23 +276,36 @@ def _factors_line(stage) -> str:
 
 def limit_line(history) -> str | None:
     """The sentence on how the history ended, when it ended on a mechanism or without
-    one: ``Collapse load factor λ* = 2.108 (push): body 'footing' slides along +x``."""
+    one: an open-ended stage at its collapse is the answer it was run for, ``Limit load
+    reached: λ* = 2.108 (push): body 'footing' slides along +x``; a mechanism inside a
+    closed stage, ``Mechanism in stage 2 ('pull') at t = 0.4905 (…): body 'column' lifts
+    off …``."""
     if not history.stages:
         return None
     last = history.stages[-1]
     what = last.mechanism.description if last.mechanism is not None else "a mechanism"
-    if last.status == "mechanism" and last.load_factor is not None:
+    if last.limit_reached and last.load_factor is not None:
         (case,) = last.stage.grow
-        return f"Collapse load factor λ* = {last.load_factor:.4g} ({case}): {what}"
+        return f"Limit load reached: λ* = {last.load_factor:.4g} ({case}): {what}"
     if last.status == "mechanism":
         label = last.stage.label(last.index)
-        return (f"Mechanism in {label} at t = {last.limit:.4g} "
+        head = "Limit load reached in" if last.limit_reached else "Mechanism in"
+        return (f"{head} {label} at t = {last.limit:.4g} "
                 f"({_factors_line(last)}): {what}")
     if last.status == "no_limit":
         return (f"No mechanism in {last.stage.label(last.index)} up to t = "
                 f"{last.stage.max_parameter:g} ({_factors_line(last)}): the loads can grow "
                 "further")
     return None
+
+
+def status_words(result) -> str:
+    """The status of a history or a stage as shown: ``limit load reached`` where an
+    open-ended stage reached its collapse (the answer it was run for, not an alarm),
+    else the status (``mechanism``, ``max_steps``, …)."""
+    if getattr(result, "limit_reached", False):
+        return "limit load reached"
+    return str(result.status)
 
 
 def _print_history(mf, history, seconds: float, units: dict) -> None:
@@ -308,7 +321,7 @@ def _print_history(mf, history, seconds: float, units: dict) -> None:
               f"{_n(len(final.pairs.names), 'interface')}; units: {_units_line(units)}")
     phases = ", ".join(f"{k} {v:.3f}" for k, v in history.timings.items())
     n_events = len(history.events)
-    print(f"load history: {history.status} after {_n(len(history.stages), 'stage')}, "
+    print(f"load history: {status_words(history)} after {_n(len(history.stages), 'stage')}, "
           f"{_n(n_events, 'event')}, {_fmt_seconds(seconds)} ({phases} s)")
     if not history.stages and history.message:   # no stage says why: the history does
         print(f"  {history.message}")
@@ -320,7 +333,7 @@ def _print_history(mf, history, seconds: float, units: dict) -> None:
         print(f"  monitored displacement: {monitor}")
     for st in history.stages:
         res = st.result
-        print(f"{st.stage.label(st.index)}: {st.status}, {_n(len(st.events), 'event')} in "
+        print(f"{st.stage.label(st.index)}: {status_words(st)}, {_n(len(st.events), 'event')} in "
               f"{_n(st.steps, 'step')}, {_fmt_seconds(st.seconds)}")
         print(f"  factors: {_factors_line(st)}")
         print(f"  {res.message if res is not None else st.message}")

@@ -243,6 +243,12 @@ class StageResult:
         return out
 
     @property
+    def limit_reached(self) -> bool:
+        """An open-ended stage (``until = "mechanism"``) that reached its collapse: the
+        limit load it was run for (a planned end, not an alarm)."""
+        return self.status == "mechanism" and self.stage.open_ended
+
+    @property
     def load_factor(self) -> float | None:
         """``λ*`` of an open-ended stage with one growing case: that case's factor at
         collapse (else None)."""
@@ -283,6 +289,13 @@ class HistoryResult:
     def success(self) -> bool:
         return self.status in ("solved", "mechanism") and all(
             s.status in ("solved", "mechanism", "no_limit") for s in self.stages)
+
+    @property
+    def limit_reached(self) -> bool:
+        """The history ended as planned on the collapse of its open-ended last stage
+        (:attr:`StageResult.limit_reached`): its answer is the limit load, ``λ*``."""
+        return self.status == "mechanism" and bool(self.stages) and \
+            self.stages[-1].limit_reached
 
     @property
     def final(self):

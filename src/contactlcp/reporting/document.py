@@ -13,6 +13,7 @@ from pathlib import Path
 
 from contactlcp import __version__
 from contactlcp.algorithms import ALGORITHMS
+from contactlcp.console import limit_line, status_words
 from contactlcp.contact.reactions import reactions
 from contactlcp.io.history_results import interface_resultants as stage_resultants
 from contactlcp.io.history_results import round_off
@@ -207,7 +208,7 @@ def _stages_section(history, ctx: Context) -> Html:
     rows = []
     for s in history.stages:
         disp = s.curve.get("displacement", ())
-        rows.append([s.index + 1, s.stage.name or "–", s.status, _factors(s), len(s.events),
+        rows.append([s.index + 1, s.stage.name or "–", status_words(s), _factors(s), len(s.events),
                      int(s.steps), s.load_factor,
                      float(disp[-1]) if len(disp) else None,
                      *_stage_resultants(s, names, floors)])
@@ -264,7 +265,10 @@ def history_document(history, ctx: Context) -> str:
              if history.monitor is not None else None),
             ("warnings", str(len(history.warnings)) if history.warnings else None)]
     message = last.message if last is not None else history.message
-    parts = [_header(ctx, "Load history"), state.verdict(history.status, message, rows),
+    status, label = history.status, None
+    if history.limit_reached:     # the answer the open-ended stage was run for
+        status, label, message = "limit", status_words(history), limit_line(history) + "."
+    parts = [_header(ctx, "Load history"), state.verdict(status, message, rows, label),
              state.warnings_section(history.warnings, history.notes)]
     if final is not None:
         system = state.internals(final).basic.system

@@ -143,8 +143,8 @@ nav.toc a{color:#0b5cad;text-decoration:none;white-space:nowrap}
 .verdict{border-left:6px solid var(--line);padding:.5rem .9rem;margin:1rem 0;background:var(--head)}
 .verdict p{margin:.3rem 0}
 .verdict .status{font-weight:700;text-transform:uppercase;letter-spacing:.03em}
-.status-solved{border-color:var(--ok);background:var(--ok-bg)}
-.status-solved .status{color:var(--ok)}
+.status-solved,.status-limit{border-color:var(--ok);background:var(--ok-bg)}
+.status-solved .status,.status-limit .status{color:var(--ok)}
 .status-mechanism,.status-no_limit{border-color:var(--warn);background:var(--warn-bg)}
 .status-mechanism .status,.status-no_limit .status{color:var(--warn)}
 .status-failed,.status-max_steps{border-color:var(--bad);background:var(--bad-bg)}

@@ -44,10 +44,13 @@ def _unit(units: dict, key: str) -> str:
     return f" [{u}]" if u else ""
 
 
-def verdict(status: str, message: str, rows=()) -> Html:
-    """The status box: the status in words, the message, a few facts."""
+def verdict(status: str, message: str, rows=(), label: str | None = None) -> Html:
+    """The status box: the status in words (``label``, default the status), the
+    message, a few facts; its colours are those of ``status`` (``limit``: a load
+    history at the limit load it was run for, shown as an answer, not an alarm)."""
+    label = status.replace("_", " ") if label is None else label
     return Html(f'<div class="verdict status-{esc(status)}"><p><span class="status">'
-                f"{esc(status.replace('_', ' '))}</span></p><p>{esc(message)}</p>"
+                f"{esc(label)}</span></p><p>{esc(message)}</p>"
                 f"{facts(rows) if rows else ''}</div>")
 
 
