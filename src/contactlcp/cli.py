@@ -28,7 +28,7 @@ import numpy as np
 from contactlcp import __version__
 from contactlcp.analysis import ALGORITHMS, ContactResult, solve
 from contactlcp.console import (_fmt_seconds, _interactive, _n, _print_history, _print_result,
-                                _print_solve, _units_line)
+                                _print_solve, _units_line, print_model)
 from contactlcp.study.command import _check_study, cmd_study
 from contactlcp.errors import Interrupted, ModelError
 from contactlcp.examples import three_plates
@@ -190,8 +190,11 @@ def cmd_solve(args: argparse.Namespace) -> int:
     figure_units(mf.units or None, args.stress_unit)  # a stress unit that does not fit: now
     algorithm = args.algorithm or mf.solver["algorithm"]
     max_steps = args.max_steps if args.max_steps is not None else mf.solver["max_steps"]
-    display = _ProgressDisplay(algorithm, history=staged)
     t0 = time.perf_counter()
+    # the model and the warnings on its data (E in MPa, a side on the wrong face), once,
+    # before solving: ModelFile.solve reuses this prepared model
+    print_model(mf, mf.prepare(), units)
+    display = _ProgressDisplay(algorithm, history=staged)
     try:  # ModelFile.solve names the file in a ModelError raised while solving
         result = mf.solve(algorithm=algorithm, max_steps=max_steps, progress=display)
     finally:
@@ -199,7 +202,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     seconds = time.perf_counter() - t0
     if isinstance(result, HistoryResult):
         return _finish_history(args, mf, result, seconds, units, out, report_to)
-    _print_solve(mf, result, seconds, units)
+    _print_solve(mf, result, seconds, units, header=False)
     if out is not None:  # the earlier run's files go first; summary.json lists the new
         figures = None
         if not args.no_figures:
@@ -237,7 +240,7 @@ def _finish_history(args, mf, history, seconds: float, units: dict, out,
                     report_to=None) -> int:
     from contactlcp.io import history_results
 
-    _print_history(mf, history, seconds, units)
+    _print_history(mf, history, seconds, units, header=False)
     if out is not None:
         figures = None
         if not args.no_figures:

@@ -14,7 +14,7 @@ import numpy as np
 from contactlcp.analysis import CHECK_LIMITS, ContactResult, zones_phrase
 from contactlcp.contact.resultants import PLACE_WORDS, SINGULAR
 from contactlcp.contact.resultants import interface_resultants as interface_summary
-from contactlcp.contact.sanity import largest_displacement
+from contactlcp.contact.sanity import largest_displacement, said_before
 from contactlcp.io import results as result_files
 
 
@@ -161,14 +161,28 @@ def _memory_line(memory: dict) -> str | None:
     return "peak memory: " + ", ".join(parts) if parts else None
 
 
-def _print_solve(mf, result: ContactResult, seconds: float, units: dict) -> None:
-    dofs = result.internals.basic.system.dofs
-    model = mf.model
+def print_model(mf, prepared, units: dict) -> None:
+    """What ``solve`` prints before solving: the file and its title, the model's size
+    and units, and the warnings on the data (``prepared.warnings``: a side on the wrong
+    face, E in MPa, …), said here once and not again with the result."""
+    model, dofs, pairs = mf.model, prepared.system.dofs, prepared.pairs
     print(f"{mf.source}: {mf.title}" if mf.title else mf.source)
     bodies = "1 body" if len(model.bodies) == 1 else f"{len(model.bodies)} bodies"
     print(f"  model: {bodies}, {_n(dofs.n_nodes, 'node')}, {_n(dofs.n_dofs, 'DOF')}, "
-          f"{_n(result.pairs.m, 'contact pair')} on "
-          f"{_n(len(result.pairs.names), 'interface')}; units: {_units_line(units)}")
+          f"{_n(pairs.m, 'contact pair')} on "
+          f"{_n(len(pairs.names), 'interface')}; units: {_units_line(units)}")
+    for warning in prepared.warnings:
+        print(f"  warning: {warning}")
+    sys.stdout.flush()              # seen before a long solve, also through a pipe
+
+
+def _print_solve(mf, result: ContactResult, seconds: float, units: dict,
+                 header: bool = True) -> None:
+    """A single-shot solve; ``header`` False where :func:`print_model` printed the
+    model before solving."""
+    prepared = mf.prepare()          # the prepared model of this result (cached)
+    if header:
+        print_model(mf, prepared, units)
     phases = ", ".join(f"{k} {v:.3f}" for k, v in result.timings.items())
     how = (f"algorithm '{result.algorithm}': {result.status} in {_n(result.steps, 'step')}"
            if result.pairs.m else f"linear model (no contact): {result.status}")
@@ -181,8 +195,9 @@ def _print_solve(mf, result: ContactResult, seconds: float, units: dict) -> None
         _print_state(result, units)
     for note in result.notes:
         print(f"  note: {note}")
-    for warning in result.warnings:
-        print(f"  warning: {warning}")
+    for warning in result.warnings:       # those on the data were said before solving
+        if not said_before(warning, prepared.warnings):
+            print(f"  warning: {warning}")
 
 
 def _display_stress(result: ContactResult, units: dict) -> tuple[str, float]:
@@ -308,17 +323,12 @@ def status_words(result) -> str:
     return str(result.status)
 
 
-def _print_history(mf, history, seconds: float, units: dict) -> None:
-    """A load history: the model, then per stage its end state, then λ*."""
-    model = mf.model
-    print(f"{mf.source}: {mf.title}" if mf.title else mf.source)
-    final = history.final
-    if final is not None:
-        dofs = final.internals.basic.system.dofs
-        bodies = "1 body" if len(model.bodies) == 1 else f"{len(model.bodies)} bodies"
-        print(f"  model: {bodies}, {_n(dofs.n_nodes, 'node')}, {_n(dofs.n_dofs, 'DOF')}, "
-              f"{_n(final.pairs.m, 'contact pair')} on "
-              f"{_n(len(final.pairs.names), 'interface')}; units: {_units_line(units)}")
+def _print_history(mf, history, seconds: float, units: dict, header: bool = True) -> None:
+    """A load history: the model (``header`` False where :func:`print_model` printed it
+    before solving), then per stage its end state, then λ*."""
+    prepared = mf.prepare()          # the prepared model of this history (cached)
+    if header:
+        print_model(mf, prepared, units)
     phases = ", ".join(f"{k} {v:.3f}" for k, v in history.timings.items())
     n_events = len(history.events)
     print(f"load history: {status_words(history)} after {_n(len(history.stages), 'stage')}, "
@@ -343,16 +353,17 @@ def _print_history(mf, history, seconds: float, units: dict) -> None:
         disp = st.curve.get("displacement", ())
         if monitor and len(disp):
             print(f"  {monitor} at the end: {_g6(disp[-1], units['length'])}")
-        for warning in res.warnings:
-            if warning not in history.warnings:
+        for warning in res.warnings:      # a kind once: at the end, with the history's
+            if not said_before(warning, history.warnings):
                 print(f"  warning: {warning}")
     line = limit_line(history)
     if line:
         print(line)
     for note in history.notes:
         print(f"  note: {note}")
-    for warning in history.warnings:
-        print(f"  warning: {warning}")
+    for warning in history.warnings:      # those on the data were said before solving
+        if not said_before(warning, prepared.warnings):
+            print(f"  warning: {warning}")
 
 
 def _interactive() -> bool:

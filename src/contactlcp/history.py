@@ -23,7 +23,7 @@ from contactlcp.contact.evolution import JUMP, Change, Evolution, _Singular
 from contactlcp.contact.formulation import limit_term, load_term
 from contactlcp.contact.mechanism import mechanism, pairs_words
 from contactlcp.contact.recovery import recover
-from contactlcp.contact.sanity import not_finite, result_warnings
+from contactlcp.contact.sanity import not_finite, result_warnings, said_before
 from contactlcp.errors import ModelError
 from contactlcp.fem.checks import load_limits
 from contactlcp.lcp import LCPResult, Status, lemke
@@ -401,9 +401,10 @@ def solve_history(prep: PreparedModel, stages, monitor: Monitor | None = None,
             out.warnings.append(f"load case {c!r} is named by no stage, so it is never "
                                 "applied (every case starts at factor 0): name it in a "
                                 "stage, e.g. a first stage with factors = {" + f"{c!r}: 1" + "}")
-    for r in results:
-        if r.result is not None:
-            out.warnings.extend(w for w in r.result.warnings if w not in out.warnings)
+    for r in results:   # a kind once (the large displacement of every stage: the first)
+        for w in (r.result.warnings if r.result is not None else ()):
+            if not said_before(w, out.warnings):
+                out.warnings.append(w)
     return out
 
 

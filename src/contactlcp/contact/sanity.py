@@ -262,30 +262,30 @@ def said_before(warning, warnings) -> bool:
     return warning in warnings or (kind is not None and _has_kind(warnings, kind))
 
 
-def modulus_warnings(model, pascal: float | None) -> list[str]:
-    """Before solving: a warning per material of a continuum whose Young's modulus is
-    softer than any structural material (:data:`SOFTEST_E`) in the model's stress unit
-    (``pascal``: its size in Pa; None, a model in consistent units: nothing to say),
-    typically E in MPa (30 000 for concrete) in a model in N and m."""
+def modulus_warnings(model, pascal: float | None, unit: str = "Pa") -> list[str]:
+    """Before solving: one warning naming every material of a continuum whose Young's
+    modulus is softer than any structural material (:data:`SOFTEST_E`) in the model's
+    stress unit ``unit`` (``pascal``: its size in Pa; None, a model in consistent units:
+    nothing to say), typically E in MPa (30 000 for concrete) in a model in N and m."""
     if not pascal:
         return []
-    out, seen = [], []
+    soft, seen = [], []
     for b in model.bodies:
         m = b.material
         if not b.is_continuum or any(m is x for x in seen):
             continue
         seen.append(m)
-        e_pa = m.E * pascal
-        if not e_pa < SOFTEST_E:
-            continue
-        who = f"material {m.name!r}" if m.name else f"the material of body {b.name!r}"
-        bodies = ", ".join(repr(x.name) for x in model.bodies if x.material is m)
-        unit = "Pa" if pascal == 1.0 else f"{pascal:g} Pa"
-        out.append(Said(
-            f"units: {who} (bodies {bodies}) has E = {m.E:.6g} in the model's stress unit "
-            f"({unit}), {e_pa:.3g} Pa: softer than any structural material (soft clay and "
-            f"rubber are about 1 MPa = 1e6 Pa and up). Is it in MPa? The tool does not "
-            f"convert units: E in MPa in a model in N and m gives displacements 1e6 times "
-            f"too large; give E in the model's stress unit (E = {m.E * 1e6 / pascal:.6g} "
-            "if it is in MPa)", UNITS))
-    return out
+        if m.E * pascal < SOFTEST_E:
+            bodies = ", ".join(repr(x.name) for x in model.bodies if x.material is m)
+            what = f"material {m.name!r}" if m.name else "the material"
+            soft.append((m, f"E = {m.E:.6g} {unit} of {what} (bodies {bodies})"))
+    if not soft:
+        return []
+    in_pa = "" if unit == "Pa" else f" ({soft[0][0].E * pascal:.3g} Pa)"
+    first = soft[0][0].E
+    return [Said(
+        f"units: Young's modulus {'; '.join(t for _, t in soft)}{in_pa}: softer than any "
+        "structural material (soft clay and rubber: about 1 MPa = 1e6 Pa and up). Is E in "
+        "MPa? The tool does not convert units: E in MPa in a model in N and m makes the "
+        f"displacements 1e6 times too large. Give E in {unit}, the model's stress unit "
+        f"({first:.6g} MPa = {first * 1e6 / pascal:.6g} {unit})", UNITS)]

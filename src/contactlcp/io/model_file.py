@@ -35,7 +35,7 @@ from contactlcp.analysis import (ALGORITHMS, ContactModel, ContactResult, Prepar
 from contactlcp.contact.pairs import build_pairs
 from contactlcp.contact.sanity import modulus_warnings
 from contactlcp.errors import ModelError
-from contactlcp.io.units import check_units, in_pascal
+from contactlcp.io.units import check_units, in_pascal, units_of
 from contactlcp.io import actions, bodies, stages
 from contactlcp.io.interfaces import interface
 from contactlcp.io.fields import MAX_LINKING_TABLES, Table, listing, passing, quote, suggest
@@ -89,7 +89,8 @@ class ModelFile:
                 raise ModelError(f"{self.source}: {e}") from None
             # the file knows its units: E in MPa in a model in N and m is said now, once,
             # before solving (every result and stage carries the prepared model's warnings)
-            self._prepared.warnings.extend(modulus_warnings(self.model, in_pascal(self.units)))
+            self._prepared.warnings.extend(modulus_warnings(
+                self.model, in_pascal(self.units), units_of(self.units)["stress"]))
         return self._prepared
 
     def solve(self, **options) -> ContactResult | HistoryResult:
