@@ -144,6 +144,18 @@ def test_the_report_names_materials_and_gives_every_unit():
     assert values == ["pressure 1e+06 Pa, shear -250000 Pa", "g = (0, -9.81) m/s2"]
     t = page.table("interfaces", "resultants")
     assert "closed (frictionless)" in t["head"]
+    # the path parameter of 'compression' is a force; 'load' has a factor without unit
+    assert page.table("events")["head"][:2] == ["step", "pre-compression p [N]"]
+
+
+def test_the_mechanism_table_gives_units_and_no_round_off():
+    mf = load_model(SLIDING)
+    page = Page(report_html(mf.solve(), mf, figures=False))
+    t = page.table("mechanism")
+    assert t["head"][:4] == ["body", "ux [m]", "uy [m]", "rotation [rad]"]
+    rows = {r[0][0]: [v for _, v in r[1:4]] for r in t["rows"]}
+    assert rows["footing"][0] > 0 and rows["footing"][1:] == [0.0, 0.0]   # slides along +x
+    assert rows["soil"] == [0.0, 0.0, 0.0]                # 1e-19 of round-off was shown
 
 
 def test_closed_counts_the_frictionless_pairs_in_contact():

@@ -129,10 +129,10 @@ def result_document(result, ctx: Context) -> str:
         state.checks_section(result),
         state.resultants_section(result, system.case, res, ctx.units),
         state.interfaces_section(result, ctx.units, stress_unit=ctx.stress_unit),
-        state.mechanism_section(result.mechanism),
+        state.mechanism_section(result.mechanism, units=ctx.units),
         state.figures_section(_figures_with_units(result, ctx)) if ctx.figures is not False
         else Html(""),
-        _events_section(result),
+        _events_section(result, ctx.units),
         _footer(ctx),
     ]
     return page(ctx.title, parts, _toc(parts))
@@ -165,11 +165,17 @@ def _algorithm_text(result) -> str:
     return text
 
 
-def _events_section(result) -> Html:
+def _events_section(result, units: dict | None = None) -> Html:
+    """The events of the path, the column of the path parameter named with its unit
+    (the pre-compression p is a force; the load factor λ has none)."""
     if not result.events:
         return Html("")
+    alg = ALGORITHMS.get(result.algorithm)
+    force = (units or {}).get("force", "")
+    name = "parameter" if alg is None else f"{alg.parameter}" + (
+        f" [{force}]" if force and not alg.load_factor else "")
     cols = [(Cell("step", "n"), lambda e: int(e.step)),
-            (Cell("parameter", "n"), lambda e: float(e.parameter)),
+            (Cell(name, "n"), lambda e: float(e.parameter)),
             (Cell("pair", "n"), lambda e: int(e.pair) if e.pair is not None and e.pair >= 0
              else Cell("–", "n")),
             ("event", lambda e: e.text)]
@@ -287,7 +293,8 @@ def history_document(history, ctx: Context) -> str:
                   state.interfaces_section(final, ctx.units,
                                            heading="Interfaces, final state",
                                            stress_unit=ctx.stress_unit),
-                  state.mechanism_section(last.mechanism if last is not None else None)]
+                  state.mechanism_section(last.mechanism if last is not None else None,
+                                          units=ctx.units)]
     else:
         parts.append(_stages_section(history, ctx))
     if ctx.figures is not False:

@@ -248,18 +248,26 @@ def interfaces_section(result, units=None, ident: str = "interfaces",
     return section(ident, heading, *parts)
 
 
-def mechanism_section(mech, ident: str = "mechanism", heading: str = "Mechanism") -> Html:
+def mechanism_section(mech, ident: str = "mechanism", heading: str = "Mechanism",
+                      units: dict | None = None) -> Html:
     """A mechanism: its description, the rigid motion of every body along the ray
-    (about the body's centre) and the pairs that open or slip along it."""
+    (about the body's centre; ux, uy in the model's length unit, the rotation in rad;
+    a direction: round-off below 1e-12 of its largest component is 0) and the pairs that
+    open or slip along it."""
     if mech is None:
         return Html("")
-    rows = [[name, *motion, Cell("moves" if name in mech.moving else "–")]
+    L = (units or {}).get("length", "")
+    big = max((abs(float(v)) for m in mech.bodies.values() for v in m), default=0.0)
+    rows = [[name, *(0.0 if abs(float(v)) <= 1e-12 * big else float(v) for v in motion),
+             Cell("moves" if name in mech.moving else "–")]
             for name, motion in mech.bodies.items()]
     pairs = ", ".join(str(int(i)) for i in mech.pairs[:60])
     if mech.pairs.size > 60:
         pairs += f" and {mech.pairs.size - 60} more"
     return section(ident, heading, mech.description[:1].upper() + mech.description[1:] + ".",
-                   table(["body", Cell("ux", "n"), Cell("uy", "n"), Cell("rotation", "n"), ""],
+                   table(["body", Cell(f"ux [{L}]" if L else "ux", "n"),
+                          Cell(f"uy [{L}]" if L else "uy", "n"), Cell("rotation [rad]", "n"),
+                          ""],
                          rows, caption="Rigid motion of each body along the ray (a "
                          "direction: its scale is arbitrary)"),
                    f"Pairs that open or slip along it: {pairs or 'none'}.")
