@@ -22,6 +22,7 @@ stage it ended "failed" (exit code 3: "the free tangential motion of open pair p
 … cannot be made basic"), now a mechanism with exit code 2.
 """
 
+import json
 from pathlib import Path
 
 import pytest
@@ -263,7 +264,7 @@ def test_a_stage_that_pulls_the_column_off_is_a_mechanism_exit_code_2(tmp_path, 
     # be made basic (the edge pairs, both slipping, held nothing sideways)
     path = tmp_path / "column.toml"
     path.write_text(COLUMN + COLUMN_STAGES)
-    assert main(["solve", str(path)]) == 2
+    assert main(["solve", str(path), "--out", str(tmp_path / "out"), "--no-figures"]) == 2
     out, err = capsys.readouterr()
     t = 2500 * 9.81 * 0.5 * 2.0 / (1e5 * 0.5)          # W_c / pull = 0.4905
     assert f"stage 2 ('pull'): a mechanism forms at t = {t:.6g} (pull = {t:.6g}, " \
@@ -271,6 +272,14 @@ def test_a_stage_that_pulls_the_column_off_is_a_mechanism_exit_code_2(tmp_path, 
     assert (f"Mechanism in stage 2 ('pull') at t = {t:.4g} (pull 0 → {t:.6g}, "
             f"self-weight 1): {COLUMN_WORDS}\n") in out
     assert "load history 'mechanism' (exit code 2)" in err
+    # the reading as numbers in summary.json
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    mech = summary["stages"][1]["mechanism"]
+    assert mech["description"] == COLUMN_WORDS
+    assert mech["motions"] == {"column": {"kind": "lifts_off", "direction": [0.0, 1.0],
+                                          "point": None, "turn": 0, "opening": [9, 10, 11],
+                                          "sliding": []}}
+    assert mech["opening"] == [9, 10, 11] and mech["sliding"] == []
 
 
 @pytest.mark.parametrize("algorithm", ["compression", "load"])

@@ -412,10 +412,22 @@ def extremes(result) -> dict:
 
 def mechanism_record(mech) -> dict:
     """A :class:`~contactlcp.contact.recovery.Mechanism` for JSON: its description,
-    the moving bodies, each body's rigid motion and the pairs that move."""
+    the moving bodies, each body's rigid motion and the pairs that move (``opening``,
+    ``sliding`` apart); per moving body its reading (``motions``: ``kind`` in the words
+    of :class:`~contactlcp.contact.mechanism.Motion`, ``lifts_off``, ``tips``, …, the
+    ``direction``, the ``point`` it turns about, ``turn`` +1 counter-clockwise, −1
+    clockwise, and its pairs that open and slide)."""
+    motions = {name: {"kind": bm.kind.name.lower(), "direction": list(bm.direction),
+                      "point": list(bm.point) if bm.point is not None else None,
+                      "turn": bm.turn, "opening": list(bm.opening),
+                      "sliding": list(bm.sliding)}
+               for name, bm in getattr(mech, "motions", {}).items()}
     return {"description": mech.description, "moving": list(mech.moving),
             "bodies": {k: list(v) for k, v in mech.bodies.items()},
-            "pairs": [int(i) for i in mech.pairs]}
+            "pairs": [int(i) for i in mech.pairs],
+            "opening": [int(i) for i in getattr(mech, "opening", ())],
+            "sliding": [int(i) for i in getattr(mech, "sliding", ())],
+            "motions": motions}
 
 
 def _largest(values: np.ndarray) -> int | None:
