@@ -165,3 +165,13 @@ def test_closed_counts_the_frictionless_pairs_in_contact():
     t = page.table("interfaces", "resultants")
     k = t["head"].index("closed (frictionless)")
     assert t["rows"][0][k][1] == res.table.counts()["closed"] == 33
+
+
+def test_check_prints_the_load_cases_without_round_off():
+    """The footing's weight and column act on its centre line x = 0: no moment about the
+    origin (2.6e-13 and 1.8e-12 N·m were printed); the push's 150 kN at y = 0.8 m does."""
+    code, out = _run("check", str(SLIDING))
+    assert code == 0
+    assert "case 'self-weight'       Fx  0  Fy -32373  M  0\n" in out
+    assert "case 'column'            Fx  0  Fy -600000  M  0\n" in out
+    assert "case 'push'              Fx  150000  Fy  0  M -120000\n" in out

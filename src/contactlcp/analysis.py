@@ -230,12 +230,13 @@ class PreparedModel:
 
     def load_resultants(self) -> dict[str, np.ndarray]:
         """Resultant ``(Fx, Fy, M about the origin)`` of each load case of the model
-        (factor 1) and of the combination solved (key ``"combination"``)."""
+        (factor 1) and of the combination solved (key ``"combination"``), round-off
+        (1e-12 of the loads' size) 0."""
         out = {}
         for name in self.model.load_cases:
             f = fem.load_vector(self.model, self.system.dofs, {name: 1.0})
-            out[name] = fem.resultant(self.system.dofs, f)
-        out["combination"] = fem.resultant(self.system.dofs, self.system.f)
+            out[name] = fem.resultant(self.system.dofs, f, 1e-12)
+        out["combination"] = fem.resultant(self.system.dofs, self.system.f, 1e-12)
         return out
 
 

@@ -59,14 +59,22 @@ class Solution:
         return resultant(self.dofs, self.reactions)
 
 
-def resultant(dofmap, v: np.ndarray) -> np.ndarray:
+def resultant(dofmap, v: np.ndarray, round_off: float = 0.0) -> np.ndarray:
     """Resultant ``(Σ Fx, Σ Fy, Σ (x Fy − y Fx + M))`` of a nodal force vector ``v``
-    (loads or reactions), moments about the origin."""
+    (loads or reactions), moments about the origin. With ``round_off`` (e.g. 1e-12) a
+    component within that fraction of ``Σ|v|`` (the moment: times the model size) is
+    round-off and returned as 0 (the moment of a body's weight about its own centre
+    line, 2.6e-13 N·m, is 0)."""
     nd = dofmap.node_dofs
     x, y = dofmap.coords[:, 0], dofmap.coords[:, 1]
     fx, fy = v[nd[:, 0]], v[nd[:, 1]]
     m = np.where(nd[:, 2] >= 0, v[np.maximum(nd[:, 2], 0)], 0.0)
-    return np.array([fx.sum(), fy.sum(), (x * fy - y * fx + m).sum()])
+    out = np.array([fx.sum(), fy.sum(), (x * fy - y * fx + m).sum()])
+    if round_off > 0:
+        size = float(np.ptp(dofmap.coords, axis=0).max()) if len(x) > 1 else 1.0
+        floor = round_off * float(np.abs(v).sum()) * np.array([1.0, 1.0, size])
+        out[np.abs(out) <= floor] = 0.0
+    return out
 
 
 @dataclass(frozen=True)

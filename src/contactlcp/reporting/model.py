@@ -100,15 +100,9 @@ def case_resultants(system) -> dict[str, np.ndarray]:
     1 (the loads of a combination are the factors times these: the resultant is
     linear)."""
     model, dofs = system.model, system.dofs
-    size = float(np.ptp(dofs.coords, axis=0).max()) if dofs.n_nodes > 1 else 1.0
-    out = {}
-    for name in model.load_cases:
-        f = fem.load_vector(model, dofs, {name: 1.0})
-        r = fem.resultant(dofs, f)
-        # round-off is 0 (contact.reactions.ROUND_OFF of the case's own size)
-        floor = ROUND_OFF * float(np.abs(f).sum()) * np.array([1.0, 1.0, size])
-        out[name] = np.where(np.abs(r) <= floor, 0.0, r)
-    return out
+    # round-off is 0 (contact.reactions.ROUND_OFF of the case's own size)
+    return {name: fem.resultant(dofs, fem.load_vector(model, dofs, {name: 1.0}), ROUND_OFF)
+            for name in model.load_cases}
 
 
 def _law(kind: int, friction, tresca, stress: str = "") -> str:
