@@ -256,3 +256,52 @@ def test_the_footing_supports_table_counts_each_corner_once():
     assert rx[3] == pytest.approx(-150000.0, rel=1e-9)              # −H
     assert [g["shared"] for g in rec["groups"]] == [0, 1, 1]         # a corner each
     assert [g["dofs"] for g in rec["groups"]] == [26, 6, 6]          # 13 uv, 7 − 1 u
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_contact_forces_and_load_cases_add_up(name, tmp_path):
+    """interfaces.csv's ΣN, ΣT are the sums of contact.csv's rows of that interface; the
+    report's interface table too (and its pair tables, when they list every pair); the
+    report's 'applied' load row is Σ factor × case, and balances the reactions."""
+    mf, res, final = solved(name)
+    if final is None or final.table is None or not final.pairs.m:
+        return
+    out = tmp_path / "out"
+    if hasattr(res, "stages"):
+        write_history_all(res, out, mf.units)
+    else:
+        result_files.write_all(res, out, mf.units)
+    F = result_files.units_of(mf.units)["force"]
+    unit = f" [{F}]" if F else ""
+    pairs = list(csv.DictReader((out / "contact.csv").open()))
+    faces = list(csv.DictReader((out / "interfaces.csv").open()))
+    scale = max(sum(abs(float(p[f"x_n{unit}"])) + abs(float(p[f"x_t{unit}"])) for p in pairs),
+                1e-300)
+    page = Page(report_html(res, mf, figures=False, date="2025-01-01"))
+    shown = page.table("interfaces", "resultants")
+    for face, row in zip(faces, shown["rows"]):
+        mine = [p for p in pairs if p["interface"] == face["interface"]]
+        for key, col in (("x_n", "sum N"), ("x_t", "sum T")):
+            total = sum(float(p[f"{key}{unit}"]) for p in mine)
+            assert abs(total - float(face[f"{col}{unit}"])) <= 1e-12 * scale, (key, face)
+        assert row[0][0] == face["interface"]
+        n = shown["head"].index(f"ΣN{unit}")
+        assert abs(row[n][1] - float(face[f"sum N{unit}"])) <= 1e-12 * scale
+    for k, face in enumerate(faces):
+        listed = page.table("interfaces", "pairs", index=k)
+        if len(listed["rows"]) == int(face["pairs"]):
+            xn = [v for _, v in page.column(listed, f"x_n{unit}")]
+            assert abs(sum(xn) - float(face[f"sum N{unit}"])) <= 1e-12 * scale
+    # the load cases: applied = Σ factor × case, = −(total reaction) in x and y
+    table = page.table("model", index=3)
+    factors = {r[0][0]: r[1][1] for r in page.table("model", index=2)["rows"]}
+    cases = [r for r in table["rows"] if r[0][0].startswith("case '")]
+    applied = table["rows"][-1]
+    assert applied[0][0] == "applied: Σ factor × case"
+    rec = reactions(final)
+    for i in (1, 2):
+        total = sum(factors[r[0][0][len("case '"):r[0][0].index("' (")]] * r[i][1]
+                    for r in cases)
+        assert abs(total - applied[i][1]) <= 1e-9 * _scale(rec)
+    assert abs(applied[1][1] + rec["resultant"]["Rx"]) <= 1e-8 * _scale(rec)
+    assert abs(applied[2][1] + rec["resultant"]["Ry"]) <= 1e-8 * _scale(rec)
