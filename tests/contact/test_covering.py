@@ -25,7 +25,9 @@ def test_a_block_held_by_friction_above_one_is_solved_by_pre_compression(f):
 
 
 def test_beyond_tipping_it_is_a_mechanism_that_rotates():
-    """H = 1.35 P > P: the block tips about its leading edge (not a slide: f = 1.5)."""
+    """H = 1.35 P > P: the block tips about its leading edge (2, 0) (not a slide:
+    f = 1.5)."""
     res = cl.solve(block_on_base(H=1.35 * P, f=1.5), algorithm="compression")
     assert res.status == "mechanism"
-    assert "rotates" in res.mechanism.description
+    assert res.mechanism.description == ("body 'block' tips about its edge at (2, 0): "
+                                         "nothing holds it against the overturning moment")
