@@ -132,3 +132,29 @@ def test_beyond_the_middle_third_the_rigid_footing_pressure_is_triangular():
     assert r["q_max"] == pytest.approx(2 * N / (3 * (B / 2 - 0.4)), rel=1e-9)
     assert r["q_min"] == 0.0
     assert r["sliding_fs"] == pytest.approx(1.0, rel=1e-9)                  # it slides
+
+
+def test_a_peak_at_a_corner_of_side_a_is_singular_and_a_uniform_end_is_not():
+    """An L-shaped side A (down a wall, then along a floor; a continuum): the peak at the
+    corner (0, 0), where side A turns by 90°, is singular; the ends, below the mean, are
+    not; a frame's side A is never singular (a line load)."""
+    from types import SimpleNamespace as NS
+
+    import numpy as np
+
+    from contactlcp.contact.resultants import CORNER
+
+    X = np.array([[0.0, 1.0], [0.0, 0.5], [0.0, 0.0], [0.5, 0.0], [1.0, 0.0]])
+    t = np.array([[0.0, -1.0]] * 2 + [[0.7071, -0.7071]] + [[1.0, 0.0]] * 2)
+
+    def result(continuum: bool):
+        pairs = NS(interface=np.zeros(5, int), coords=X, tangent=t, length=np.ones(5),
+                   node_a=np.arange(5))
+        table = NS(x_n=np.array([1.0, 1.0, 10.0, 1.0, 1.0]), state=np.array(["stick"] * 5))
+        model = NS(body=lambda name: NS(is_continuum=continuum))
+        system = NS(dofs=NS(owner=lambda node: ("a", node)), model=model)
+        return NS(pairs=pairs, table=table, internals=NS(basic=NS(system=system)))
+
+    assert stress_place(result(True), 2) == CORNER
+    assert stress_place(result(True), 0) is None and stress_place(result(True), 4) is None
+    assert stress_place(result(False), 2) is None
