@@ -25,11 +25,13 @@ def test_the_estimates_match_what_was_measured():
 
 
 def blocks_mortar():
-    """A block of 5 cells on one of 4 (non-matching: mortar), 2 m wide, f = 0.3."""
+    """A block of 4 cells on one of 5 (non-matching: mortar), 2 m wide, f = 0.3. Side A
+    (the block, nodes 0.5 m apart) is the coarser one, so it keeps the multipliers (a
+    finer side A is swapped with B: contact/pairs.py)."""
     model = fem.Model()
     mat = fem.Material(1e9, 0.2)
-    model.add(fem.continuum("lower", fem.rectangle(0.0, 2.0, -1.0, 0.0, 4, 1), mat))
-    model.add(fem.continuum("upper", fem.rectangle(0.0, 2.0, 0.0, 1.0, 5, 1), mat))
+    model.add(fem.continuum("lower", fem.rectangle(0.0, 2.0, -1.0, 0.0, 5, 1), mat))
+    model.add(fem.continuum("upper", fem.rectangle(0.0, 2.0, 0.0, 1.0, 4, 1), mat))
     model.fix("lower", "bottom", "uv")
     model.add_load(fem.EdgeLoad("upper", "top", pressure=1e5))
     return contactlcp.ContactModel(model, [Interface("joint", "upper", "bottom", "lower",
@@ -37,19 +39,19 @@ def blocks_mortar():
 
 
 def test_a_mortar_interface_too_large_for_the_memory_is_bad_input(monkeypatch):
-    assert contactlcp.prepare(blocks_mortar()).pairs.m == 6          # it fits here
-    # a machine of 10 kB: 6 pairs with friction need 8 (12² + 5 · 18²) = 14112 bytes
-    monkeypatch.setattr(memory, "machine_bytes", lambda: (10_000, 6_000))
-    assert dense_bytes(6, 6) == 14_112 and largest_fitting(10_000) == 5
+    assert contactlcp.prepare(blocks_mortar()).pairs.m == 5          # it fits here
+    # a machine of 9 kB: 5 pairs with friction need 8 (10² + 5 · 15²) = 9800 bytes
+    monkeypatch.setattr(memory, "machine_bytes", lambda: (9_000, 6_000))
+    assert dense_bytes(5, 5) == 9_800 and largest_fitting(9_000) == 4
     with pytest.raises(ModelError) as e:
         contactlcp.prepare(blocks_mortar())
     assert str(e.value) == (
-        "interface 'joint' (side A on body 'upper', side B on body 'lower'): its 6 pairs "
-        "(one per node of side A) and their mortar weights (a 6 × 5 matrix) need about "
-        "14.1 kB of memory, more than this machine has (10 kB, 6 kB available now): the "
-        "dense matrices grow as the square of the pairs, so about 5 pairs with friction "
-        "fit in it. The mesh along the interface bounds them: side A has 6 nodes spaced "
-        "about 0.4 over 2, side B 5 nodes spaced about 0.5 over 2. Mesh the interface more "
+        "interface 'joint' (side A on body 'upper', side B on body 'lower'): its 5 pairs "
+        "(one per node of side A) and their mortar weights (a 5 × 6 matrix) need about "
+        "9.8 kB of memory, more than this machine has (9 kB, 6 kB available now): the "
+        "dense matrices grow as the square of the pairs, so about 4 pairs with friction "
+        "fit in it. The mesh along the interface bounds them: side A has 5 nodes spaced "
+        "about 0.5 over 2, side B 6 nodes spaced about 0.4 over 2. Mesh the interface more "
         "coarsely (fewer nodes on side A), or give side A only the part that can touch.")
 
 
