@@ -184,6 +184,7 @@ main{max-width:none;padding:0}
 nav.toc{display:none}
 .scroll{overflow:visible}
 table{font-size:8pt}
+th,td{padding:.15rem .3rem}
 tr,figure,.verdict,ul.warnings{break-inside:avoid}
 h2,h3{break-after:avoid}
 h2{margin-top:1.2rem}
