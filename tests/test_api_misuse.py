@@ -10,6 +10,7 @@ import pytest
 import scipy.sparse as sp
 
 import contactlcp
+import contactlcp as cl
 from contactlcp.errors import ModelError
 from contactlcp.stages import HistoryResult, Monitor, Stage
 from contactlcp.verify.models import bar_on_base
@@ -241,3 +242,37 @@ def test_a_prepared_staged_model_follows_its_stages():
         contactlcp.solve(staged, stages=STAGES[:1])
     other = contactlcp.solve(dataclasses.replace(prep, stages=STAGES[:1]))
     assert len(other.stages) == 1
+
+
+# -------------------------------------------- the single-shot options and a load history
+def _staged_block():
+    from tests.test_campaign_api import blocks
+    return blocks(staged=True)
+
+
+@pytest.mark.parametrize("given", [{"algorithm": "load"}, {"algorithm": "compression"},
+                                   {"confirm": False}, {"confirm": True}])
+def test_single_shot_options_on_a_load_history_are_refused(given):
+    """A load history follows the exact evolution of its stages: an algorithm or its
+    confirmation asked for would be ignored (issue 27: nothing is silently ignored)."""
+    (name, value), = given.items()
+    with pytest.raises(ModelError, match=rf"^{name} = .*a load history follows the exact "
+                                         rf"quasi-static evolution.*leave {name} out"):
+        cl.solve(_staged_block(), **given)
+
+
+def test_a_load_history_without_those_options_solves_and_single_shot_keeps_its_default():
+    res = cl.solve(_staged_block())
+    assert res.status == "solved" and [s.status for s in res.stages] == ["solved", "solved"]
+    from tests.test_campaign_api import blocks
+    single = cl.solve(blocks(staged=False))
+    assert single.algorithm == "compression" and single.status == "solved"
+
+
+def test_the_command_line_refuses_algorithm_for_a_load_history(capsys):
+    from contactlcp.cli import main
+    from pathlib import Path
+    model = Path(__file__).resolve().parents[1] / "examples" / "bar_load_unload.toml"
+    assert main(["solve", str(model), "--algorithm", "load"]) == 1
+    assert "--algorithm load:" in capsys.readouterr().err
+    assert main(["solve", str(model)]) == 0          # the file's [solver] algorithm: no

@@ -508,12 +508,12 @@ def _confirmed(prep: PreparedModel, first: ContactResult, max_steps, progress) -
 
 def solve(model: ContactModel | fem.Model | PreparedModel,
           interfaces: Sequence[Interface] | None = None,
-          algorithm: str = "compression", *, case=None, max_steps: int | None = None,
-          progress=None, confirm: bool = True, stages=None, monitor=None):
+          algorithm: str | None = None, *, case=None, max_steps: int | None = None,
+          progress=None, confirm: bool | None = None, stages=None, monitor=None):
     """Contact analysis of ``model`` (a :class:`ContactModel`, a ``fem.Model`` with
     ``interfaces``, or a :class:`PreparedModel`), by ``algorithm="compression"``
-    (artificial pre-compression) or ``"load"`` (increasing load; the gaps stay fixed,
-    the loads grow). Bad input raises :class:`~contactlcp.errors.ModelError`; numerical
+    (artificial pre-compression, the default) or ``"load"`` (increasing load; the gaps
+    stay fixed, the loads grow). Bad input raises :class:`~contactlcp.errors.ModelError`; numerical
     outcomes are statuses. A verdict other than "solved" is confirmed by the other
     algorithm before it is returned (``confirm=False``: as the algorithm ended; see
     :func:`_confirmed`). ``progress(steps, parameter)`` is called after every LCP step
@@ -528,14 +528,15 @@ def solve(model: ContactModel | fem.Model | PreparedModel,
     prepared model has them), stages come from the model or from ``stages`` (not
     both, unless the same), ``monitor`` needs stages and a history takes no ``case``.
     ``max_steps`` is a positive integer (a numpy integer too) or None for the default
-    limit."""
-    if not (isinstance(algorithm, str) and algorithm in ALGORITHMS):
+    limit. ``algorithm`` and ``confirm`` are those of a single-shot solve: a load
+    history follows its stages event by event, and refuses them."""
+    if algorithm is not None and not (isinstance(algorithm, str) and algorithm in ALGORITHMS):
         raise ModelError(f"algorithm = {_short(algorithm)}: expected one of {list(ALGORITHMS)}")
     max_steps = _positive_int(max_steps, "max_steps")
     if progress is not None and not callable(progress):
         raise ModelError(f"progress: expected a function progress(steps, parameter) or None, "
                          f"got {_short(progress)}")
-    if not isinstance(confirm, (bool, np.bool_)):
+    if confirm is not None and not isinstance(confirm, (bool, np.bool_)):
         raise ModelError(f"confirm: expected True or False, got {_short(confirm)}")
     if isinstance(model, PreparedModel):
         for name, value in (("interfaces", interfaces), ("case", case)):
@@ -555,10 +556,16 @@ def solve(model: ContactModel | fem.Model | PreparedModel,
     if stages is not None:
         if prep.case is not None:
             raise ModelError(_CASE_WITH_STAGES)
+        for name, value in (("algorithm", algorithm), ("confirm", confirm)):
+            if value is not None:
+                raise ModelError(
+                    f"{name} = {_short(value)}: a load history follows the exact "
+                    "quasi-static evolution of its stages, event by event; the single-shot "
+                    f"algorithms (and their confirmation) do not apply: leave {name} out")
         from contactlcp.history import solve_history
         return solve_history(prep, stages, monitor, max_steps=max_steps, progress=progress)
-    result = _run(prep, algorithm, max_steps, progress)
-    if confirm:
+    result = _run(prep, algorithm or "compression", max_steps, progress)
+    if confirm is None or confirm:
         result = _confirmed(prep, result, max_steps, progress)
     if result.solution is not None:
         result.warnings.extend(result_warnings(result))

@@ -188,6 +188,10 @@ def cmd_solve(args: argparse.Namespace) -> int:
     units = dict(result_files.units_of(mf.units), stress_unit=args.stress_unit)
     from contactlcp.post.units import figure_units
     figure_units(mf.units or None, args.stress_unit)  # a stress unit that does not fit: now
+    if staged and args.algorithm:
+        raise ModelError(f"--algorithm {args.algorithm}: {mf.source} has a load history "
+                         "([[stages]]), which follows the exact quasi-static evolution of its "
+                         "stages; --algorithm is for single-shot solves (leave it out)")
     algorithm = args.algorithm or mf.solver["algorithm"]
     max_steps = args.max_steps if args.max_steps is not None else mf.solver["max_steps"]
     t0 = time.perf_counter()
@@ -196,7 +200,8 @@ def cmd_solve(args: argparse.Namespace) -> int:
     print_model(mf, mf.prepare(), units)
     display = _ProgressDisplay(algorithm, history=staged)
     try:  # ModelFile.solve names the file in a ModelError raised while solving
-        result = mf.solve(algorithm=algorithm, max_steps=max_steps, progress=display)
+        result = mf.solve(max_steps=max_steps, progress=display,
+                          **({} if staged else {"algorithm": algorithm}))
     finally:
         display.close()
     seconds = time.perf_counter() - t0

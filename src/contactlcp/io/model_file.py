@@ -102,11 +102,15 @@ class ModelFile:
         opts = {**self.solver, **options}
         prepared = self.prepare()
         history = {}
+        algorithm = opts["algorithm"]
         if self.contact_model.stages is not None:
             history = {"stages": self.contact_model.stages,
                        "monitor": self.contact_model.monitor}
+            # the file's [solver] algorithm is for single-shot solves; one asked for
+            # here, for a load history, is refused by solve
+            algorithm = options.get("algorithm")
         try:
-            result = solve(prepared, algorithm=opts["algorithm"],
+            result = solve(prepared, algorithm=algorithm,
                            max_steps=opts["max_steps"], progress=opts.get("progress"),
                            **history)
         except ModelError as e:
