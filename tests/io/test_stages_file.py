@@ -300,7 +300,9 @@ def test_a_case_name_that_is_no_bare_key_is_quoted_in_the_suggestion():
 
 def test_solve_passes_the_history_to_the_solver(monkeypatch):
     """ModelFile.solve hands stages and monitor to contactlcp.solve, with the file's
-    solver settings, on the prepared model (the staged solver itself is tested with it)."""
+    step limit, on the prepared model (the staged solver itself is tested with it); the
+    file's [solver] algorithm is for single-shot solves and is not handed to a history
+    (solve refuses an algorithm asked for one)."""
     import contactlcp.io.model_file as model_file
     calls = []
     monkeypatch.setattr(model_file, "solve", lambda model, **kw: calls.append((model, kw)))
@@ -309,7 +311,7 @@ def test_solve_passes_the_history_to_the_solver(monkeypatch):
     (model, kw), = calls
     assert model is mf.prepare()
     assert kw["stages"] is mf.contact_model.stages and kw["monitor"] == mf.contact_model.monitor
-    assert kw["algorithm"] == "compression" and kw["max_steps"] == 40
+    assert kw["algorithm"] is None and kw["max_steps"] == 40
     loads(BASE, "model.toml").solve()                 # one combination: no history given
     assert "stages" not in calls[1][1] and "monitor" not in calls[1][1]
 
