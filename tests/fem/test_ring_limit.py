@@ -33,3 +33,22 @@ def test_a_grading_that_makes_the_nodes_is_named(monkeypatch):
         fem.ring_sector(**RING, n=40, refine=Refine(size=1e-4, growth=1.02))
     assert ("ring_sector: refine (size=0.0001, growth=1.02) with 513 nodes along the arc "
             "would make about 79,515 nodes") in str(err.value)
+
+
+def test_a_grading_far_over_the_limit_is_refused_from_a_sample_of_the_lines(monkeypatch):
+    """Counting the cells through the wall along each of 85,895 arc nodes took 56 s
+    before the limit said no; a sample of the lines (the finest, near the refine point,
+    among them) bounds the count from below and refuses it after a few dozen."""
+    from contactlcp.fem import curved
+    calls = []
+    real = curved._fractions
+    monkeypatch.setattr(curved, "_fractions",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))
+    with pytest.raises(ModelError) as err:
+        fem.ring_sector(**RING, n=40, refine=Refine(size=1.1e-6, growth=1.0001))
+    assert ("ring_sector: refine (size=1.1e-06, growth=1.0001) with 85,895 nodes along the "
+            "arc would make about 1,985,806,505 nodes") in str(err.value)
+    assert len(calls) <= 100
+    calls.clear()                                   # a mesh within the limit: every line
+    mesh = fem.ring_sector(**RING, n=40, refine=Refine(size=1e-4, growth=1.1))
+    assert mesh.n_nodes == 7203 and len(calls) >= 200

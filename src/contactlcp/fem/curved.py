@@ -292,7 +292,18 @@ def _ruled(field: _Field, B: np.ndarray, T: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
-def _ruled_count(field: _Field, B: np.ndarray, T: np.ndarray) -> int:
+def _ruled_count(field: _Field, B: np.ndarray, T: np.ndarray, limit=None) -> int:
+    """The most cells on any of the lines ``B[i]`` → ``T[i]``. With ``limit`` (a
+    function of the count that raises when the mesh would be too large) a sample of
+    the lines is counted first: a grading that makes far too many nodes is refused in a
+    fraction of a second, not after a Python loop over every line (85,895 lines took
+    56 s before the ring sector's node limit said no)."""
+    if limit is not None and len(B) > 64:
+        sample = np.unique(np.linspace(0, len(B) - 1, 64).round().astype(int))
+        if field.p is not None:              # the finest lines are near the point
+            near = np.argsort(np.hypot(*(B - field.p).T))[:8]
+            sample = np.union1d(sample, near)
+        limit(max(_fractions(field, B[i], T[i])[1] for i in sample))
     return max(_fractions(field, B[i], T[i])[1] for i in range(len(B)))
 
 
@@ -658,19 +669,23 @@ def ring_sector(centre, r_inner: float, r_outer: float, angle_from: float = 0.0,
     circle = _Arc(c, 1.0, 0, 1)
     Bp = c + rp * (circle.points(angles) - c)
     Bo = c + other * (circle.points(angles) - c)
-    nr = _ruled_count(field, Bp, Bo)
+    def at_most(nr_seen: int) -> None:        # a sample's count bounds the nodes below
+        _node_limit(cause_of(nr_seen), len(angles) * (max(nr_seen, n_wall or 0) + 1))
+
+    def cause_of(nr: int) -> str:
+        if refine is not None and len(angles) > max(n + 1, nr + 1):
+            return (f"{what}: refine (size={refine.size:g}, growth={refine.growth:g}) "
+                    f"with {len(angles):,} nodes along the arc")
+        if nr + 1 > len(angles):
+            return (f"{what}: n_wall={n_wall}" if n_wall is not None and nr == n_wall else
+                    f"{what}: refine (size={refine.size:g}) with {nr + 1:,} nodes through "
+                    "the wall" if refine is not None else f"{what}: n={n}")
+        return f"{what}: n={n}"
+
+    nr = _ruled_count(field, Bp, Bo, limit=at_most)
     if n_wall is not None and (refine is None or n_wall > nr):
         nr = n_wall
-    if refine is not None and len(angles) > max(n + 1, nr + 1):
-        cause = (f"{what}: refine (size={refine.size:g}, growth={refine.growth:g}) with "
-                 f"{len(angles):,} nodes along the arc")
-    elif nr + 1 > len(angles):
-        cause = (f"{what}: n_wall={n_wall}" if n_wall is not None and nr == n_wall else
-                 f"{what}: refine (size={refine.size:g}) with {nr + 1:,} nodes through the "
-                 "wall" if refine is not None else f"{what}: n={n}")
-    else:
-        cause = f"{what}: n={n}"
-    _node_limit(cause, len(angles) * (nr + 1))
+    _node_limit(cause_of(nr), len(angles) * (nr + 1))
     block = _ruled(field, Bp, Bo, nr)
     mesh = _assemble([block], ro, element, f"{what}: n={n}")
     d = mesh.nodes - c
