@@ -52,3 +52,23 @@ def test_a_grading_far_over_the_limit_is_refused_from_a_sample_of_the_lines(monk
     calls.clear()                                   # a mesh within the limit: every line
     mesh = fem.ring_sector(**RING, n=40, refine=Refine(size=1e-4, growth=1.1))
     assert mesh.n_nodes == 7203 and len(calls) >= 200
+
+
+@pytest.mark.parametrize("generator,given,count", [
+    (fem.disk, dict(centre=(0.0, 0.0), radius=1.0, n=40), "9,041,630,798"),
+    (fem.half_disk, dict(centre=(0.0, 1.0), radius=1.0, n=40), "1,308,206,716"),
+])
+def test_the_disks_refuse_a_grading_far_over_the_limit_quickly_and_name_it(
+        monkeypatch, generator, given, count):
+    """The disk took 113 s to say no to this grading, and blamed n=40."""
+    from contactlcp.fem import curved
+    calls = []
+    real = curved._fractions
+    monkeypatch.setattr(curved, "_fractions",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))
+    with pytest.raises(ModelError) as err:
+        generator(**given, refine=Refine(size=1.1e-6, growth=1.0001))
+    name = generator.__name__
+    assert (f"{name}: refine (size=1.1e-06, growth=1.0001) with n=40 would make about "
+            f"{count} nodes") in str(err.value)
+    assert len(calls) <= 100

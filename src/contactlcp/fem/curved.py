@@ -428,6 +428,14 @@ def _on_arc(what: str, p, c, R) -> float:
     return math.atan2(d[1], d[0])
 
 
+def _grading_cause(what: str, n: int, refine: Refine | None) -> str:
+    """What a generator's node count comes from: the refine grading when there is one
+    (its cells of ``size`` near the point make the nodes), else ``n``."""
+    if refine is None:
+        return f"{what}: n={n}"
+    return f"{what}: refine (size={refine.size:g}, growth={refine.growth:g}) with n={n}"
+
+
 def _node_limit(what: str, estimate: float) -> None:
     if estimate > MAX_NODES:
         raise ModelError(f"{what} would make about {estimate:,.0f} nodes; a generated mesh "
@@ -476,8 +484,11 @@ def disk(centre, radius: float, n: int = 32, refine=None, element: str = "quad")
              (inner[3], inner[0], ns)]
     B = [_Arc(c, R, 0, 1).points(t) for t in arcs]
     T = [_line_nodes(field, a, b, m) for a, b, m in sides]
-    nr = max(_ruled_count(field, Bk, Tk) for Bk, Tk in zip(B, T))
-    _node_limit(f"{what}: n={n}", (2 * nb + 2 * ns) * (nr + 1) + (nb + 1) * (ns + 1))
+    size = lambda nr: (2 * nb + 2 * ns) * (nr + 1) + (nb + 1) * (ns + 1)   # noqa: E731
+    cause = _grading_cause(what, n, refine)
+    limit = lambda nr: _node_limit(cause, size(nr))                       # noqa: E731
+    nr = max(_ruled_count(field, Bk, Tk, limit) for Bk, Tk in zip(B, T))
+    _node_limit(cause, size(nr))
     blocks = [_ruled(field, Bk, Tk, nr) for Bk, Tk in zip(B, T)]
     blocks.append(_tfi(T[0], T[1], T[2][::-1], T[3][::-1]))
     mesh = _assemble([_rotate(b.reshape(-1, 2), c, rot).reshape(b.shape) for b in blocks],
@@ -577,8 +588,12 @@ def _segment_mesh(what, centre, radius, height, n, side, refine, element) -> Mes
     Tl = _line_nodes(field, Qa, Pa, ns)
     Tb = _line_nodes(field, Pa, Pb, nb)
     Tr = _line_nodes(field, Pb, Qb, ns)
-    nr = max(_ruled_count(field, Bk, Tk) for Bk, Tk in ((Bl, Tl), (Bb, Tb), (Br, Tr)))
-    _node_limit(f"{what}: n={n}", (nb + 2 * ns) * (nr + 1) + (nb + 1) * (ns + 1))
+    size = lambda nr: (nb + 2 * ns) * (nr + 1) + (nb + 1) * (ns + 1)      # noqa: E731
+    cause = _grading_cause(what, n, refine)
+    limit = lambda nr: _node_limit(cause, size(nr))                       # noqa: E731
+    nr = max(_ruled_count(field, Bk, Tk, limit)
+             for Bk, Tk in ((Bl, Tl), (Bb, Tb), (Br, Tr)))
+    _node_limit(cause, size(nr))
     top = _line_nodes(field, Qa, Qb, nb)
     blocks = [_ruled(field, Bl, Tl, nr), _ruled(field, Bb, Tb, nr), _ruled(field, Br, Tr, nr),
               _tfi(Tb, Tr, top, Tl[::-1])]
