@@ -42,7 +42,7 @@ def test_the_rollers_imbalance_is_the_round_off_of_its_internal_forces(result):
                                  np.ones(result.pairs.m, bool))
     total = system.f + result.solution.reactions + contact
     fx = abs(float(total[d[:, 0]].sum()))                 # N; nothing is loaded in x
-    internal = checks._internal_forces(system, result.solution.u, contact)
+    internal = checks._internal_forces(system, result.solution.u, contact)[1]
     round_off = np.finfo(float).eps * float(internal[d[:, 0]].sum())
     load = float(np.abs(system.f).sum())
     assert 0.0 < fx < round_off                           # measured 4.0e-8 N < 4.0e-5 N

@@ -137,8 +137,8 @@ def checks(state: CheckInput) -> dict[str, float]:
     # every body on its own (bodies merged by joints as one): applied load + support
     # reactions + contact forces on it, against its own loads and reactions
     total = f + reactions + contact
-    internal = (_internal_forces(system, state.u_def, contact)
-                if state.u_def is not None else None)
+    absK, internal = (_internal_forces(system, state.u_def, contact)
+                      if state.u_def is not None else (None, None))
     worst_body = 0.0
     for group in _joined_groups(system.model):
         mask = np.zeros(dofmap.n_dofs, bool)
@@ -152,7 +152,8 @@ def checks(state: CheckInput) -> dict[str, float]:
     cone[coulomb] = np.abs(table.x_t[coulomb]) - pairs.friction[coulomb] * table.x_n[coulomb]
     tres = pairs.kind == TRESCA
     cone[tres] = np.abs(table.x_t[tres]) - pairs.limit[tres]
-    residual = (_nodal_residual(system, state.u, state.u_def, contact, floor)
+    residual = (_nodal_residual(system, state.u, state.u_def, contact, floor, absK,
+                                internal)
                 if state.u is not None else 0.0)
     return {
         "nodal residual": residual,
@@ -277,17 +278,20 @@ NODAL_FLOOR = 1e-3
 
 
 def _internal_forces(system: LinearSystem, u_def: np.ndarray,
-                     contact: np.ndarray) -> np.ndarray:
-    """``Σ_j |K_ij| |u_def,j| + |f_i| + |f_contact,i|`` for every DOF: the size of the
-    internal forces a nodal force is the sum of (``u_def`` the deformation alone, so that
-    a stiff body's rigid motion does not count), one product with ``|K|``."""
+                     contact: np.ndarray):
+    """``(|K|, internal)``: ``|K|`` (sparse) and, for every DOF, ``Σ_j |K_ij| |u_def,j| +
+    |f_i| + |f_contact,i|``, the size of the internal forces a nodal force is the sum of
+    (``u_def`` the deformation alone, so that a stiff body's rigid motion does not
+    count); one product with ``|K|``, shared by the body balances and the nodal
+    residual."""
     K = sp.csr_matrix(system.K)
     absK = sp.csr_matrix((np.abs(K.data), K.indices, K.indptr), shape=K.shape)
-    return absK @ np.abs(u_def) + np.abs(system.f) + np.abs(contact)
+    return absK, absK @ np.abs(u_def) + np.abs(system.f) + np.abs(contact)
 
 
 def _nodal_residual(system: LinearSystem, u: np.ndarray, u_def: np.ndarray,
-                    contact: np.ndarray, floor: float) -> float:
+                    contact: np.ndarray, floor: float,
+                    absK=None, internal=None) -> float:
     """The nodal equilibrium of every body: the largest ``|K u − f − f_contact|`` on
     its free DOFs (neither supported nor prescribed) relative to its scale, of the
     worst body; translations (N) and rotations (N·m) each in their own scale.
@@ -307,17 +311,17 @@ def _nodal_residual(system: LinearSystem, u: np.ndarray, u_def: np.ndarray,
     least ``NODAL_FLOOR`` of the model's largest internal force and ``floor`` (the
     balances' floor). Sparse and vectorised: one product with ``K``, two with ``|K|``
     (0.06–0.12 s at 460k DOFs, about 1 % of the solve)."""
-    K = sp.csr_matrix(system.K)
     dm = system.dofs
     n = dm.n_dofs
     free = np.ones(n, bool)
     free[system.fixed] = False
-    absK = sp.csr_matrix((np.abs(K.data), K.indices, K.indptr), shape=K.shape)
+    if absK is None or internal is None:        # (given by checks(): one |K| product)
+        absK, internal = _internal_forces(system, u_def, contact)
     # one more entry, zero, for index −1 (a node without that DOF); supported DOFs zero
     r = np.zeros(n + 1)
-    r[:n] = np.where(free, np.abs(K @ u - system.f - contact), 0.0)
+    r[:n] = np.where(free, np.abs(system.K @ u - system.f - contact), 0.0)
     s_def = np.zeros(n + 1)
-    s_def[:n] = np.where(free, absK @ np.abs(u_def) + np.abs(system.f) + np.abs(contact), 0.0)
+    s_def[:n] = np.where(free, internal, 0.0)
     s = s_def.copy()
     s[:n] += RIGID_ROUND_OFF * np.where(free, absK @ np.abs(u - u_def), 0.0)
     nd = dm.node_dofs
